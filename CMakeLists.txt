@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.16)
+project(SLIC VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(SLIC_BUILD_TESTING "Build the unit, MPI and performance tests" ON)
+option(SLIC_ENABLE_VTK "Build the parts that use ParaView 5.11's VTK (bench scenes, PNG output)" ON)
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+if(SLIC_ENABLE_VTK)
+  # The component list keeps ParaView from asking for Qt development packages.
+  find_package(ParaView 5.11 REQUIRED
+    COMPONENTS RemotingViews RemotingServerManager RemotingCore VTKExtensionsCore)
+endif()
+
+add_subdirectory(Compositor)
+
+if(SLIC_BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,27 @@
+# libslic: C++17, MPI and Eigen only. Layers, each knowing only those listed before it:
+# geometry, schedule, image, blend, transport, strategy.
+add_library(slic
+  geometry/Camera.cxx
+  geometry/ConvexHull.cxx
+  geometry/Footprint.cxx
+  geometry/Projection.cxx
+  geometry/Viewpoint.cxx
+  schedule/AssignmentPolicy.cxx
+  schedule/Decomposition.cxx
+  schedule/Schedule.cxx
+  schedule/VisibilityOrder.cxx
+  image/Image.cxx
+  image/SpanPacking.cxx
+  blend/Blend.cxx
+  transport/Communicator.cxx
+  strategy/FrameValidation.cxx
+  strategy/ReferenceStrategy.cxx
+  strategy/SLICStrategy.cxx
+  strategy/Strategy.cxx
+)
+add_library(SLIC::slic ALIAS slic)
+target_include_directories(slic PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/slic>)
+target_link_libraries(slic PUBLIC Eigen3::Eigen MPI::MPI_CXX)
+target_compile_options(slic PRIVATE -Wall -Wextra -Wpedantic)

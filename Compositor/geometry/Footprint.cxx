@@ -1,0 +1,148 @@
+#include "geometry/Footprint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace slic
+{
+
+bool hullExtentAt(const Polygon& hull, double yc, double& xLeft, double& xRight)
+{
+  xLeft = std::numeric_limits<double>::infinity();
+  xRight = -std::numeric_limits<double>::infinity();
+  const size_t n = hull.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    const Point2& a = hull[i];
+    const Point2& b = hull[(i + 1) % n];
+    const Point2& low = a.y() <= b.y() ? a : b;
+    const Point2& high = a.y() <= b.y() ? b : a;
+    if (yc < low.y() || yc > high.y())
+    {
+      continue;
+    }
+    if (low.y() == high.y())
+    {
+      // A horizontal edge (or a single point) on the line: both ends are inside.
+      xLeft = std::min({ xLeft, low.x(), high.x() });
+      xRight = std::max({ xRight, low.x(), high.x() });
+      continue;
+    }
+    // Always interpolate from the lower end so that an edge gives one x for one yc, whoever asks.
+    const double x = low.x() + (yc - low.y()) * (high.x() - low.x()) / (high.y() - low.y());
+    xLeft = std::min(xLeft, x);
+    xRight = std::max(xRight, x);
+  }
+  return xLeft <= xRight;
+}
+
+void Footprint::clear()
+{
+  first_ = 0;
+  rows_.clear();
+}
+
+int64_t Footprint::pixelCount() const
+{
+  int64_t count = 0;
+  for (const RowInterval& row : rows_)
+  {
+    count += row.length();
+  }
+  return count;
+}
+
+RowInterval Footprint::coveredColumns(const Polygon& hull, int32_t y, int width, int margin) const
+{
+  double xLeft, xRight;
+  if (!hullExtentAt(hull, y + 0.5, xLeft, xRight))
+  {
+    return {};
+  }
+  // Clamp before converting so that far-off hull coordinates cannot overflow an int.
+  const double lowest = -1.0 - margin;
+  const double highest = width + 1.0 + margin;
+  xLeft = std::clamp(xLeft, lowest, highest);
+  xRight = std::clamp(xRight, lowest, highest);
+  // Only pixels within the margin of the viewport can reach it through dilation; keeping the
+  // others out keeps the row-hull rule from joining far-off pixels across rows.
+  RowInterval columns;
+  columns.x0 = std::max(static_cast<int32_t>(std::ceil(xLeft - 0.5)), -margin);
+  columns.x1 = std::min(static_cast<int32_t>(std::floor(xRight - 0.5)) + 1, width + margin);
+  return columns;
+}
+
+void Footprint::rasterize(const Polygon& hull, int width, int height, int margin, RowRange window)
+{
+  clear();
+  if (hull.empty() || width <= 0 || height <= 0)
+  {
+    return;
+  }
+  double yMin = hull[0].y(), yMax = hull[0].y();
+  for (const Point2& p : hull)
+  {
+    yMin = std::min(yMin, p.y());
+    yMax = std::max(yMax, p.y());
+  }
+  // Rows whose centre line meets the hull, clamped (as doubles) to the dilated viewport.
+  const double lowest = -1.0 - margin;
+  const double highest = height + 1.0 + margin;
+  const int32_t rawBegin = static_cast<int32_t>(std::ceil(std::clamp(yMin, lowest, highest) - 0.5));
+  const int32_t rawEnd = static_cast<int32_t>(std::floor(std::clamp(yMax, lowest, highest) - 0.5)) + 1;
+  const int32_t begin = std::max({ rawBegin - margin, window.begin, 0 });
+  const int32_t end = std::min({ rawEnd + margin, window.end, static_cast<int32_t>(height) });
+  if (begin >= end)
+  {
+    return;
+  }
+  const int32_t undilatedBegin = std::max(rawBegin, begin - margin);
+  const int32_t undilatedEnd = std::min(rawEnd, end + margin);
+  undilated_.resize(std::max(0, undilatedEnd - undilatedBegin));
+  for (int32_t y = undilatedBegin; y < undilatedEnd; ++y)
+  {
+    undilated_[y - undilatedBegin] = coveredColumns(hull, y, width, margin);
+  }
+
+  first_ = begin;
+  rows_.resize(end - begin);
+  for (int32_t y = begin; y < end; ++y)
+  {
+    RowInterval dilated{ std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min() };
+    const int32_t from = std::max(y - margin, undilatedBegin);
+    const int32_t to = std::min(y + margin + 1, undilatedEnd);
+    for (int32_t source = from; source < to; ++source)
+    {
+      const RowInterval& row = undilated_[source - undilatedBegin];
+      if (!row.isEmpty())
+      {
+        dilated.x0 = std::min(dilated.x0, row.x0);
+        dilated.x1 = std::max(dilated.x1, row.x1);
+      }
+    }
+    RowInterval& out = rows_[y - begin];
+    out.x0 = std::max(dilated.x0 - margin, 0);
+    out.x1 = std::min(dilated.x1 + margin, static_cast<int32_t>(width));
+    if (out.isEmpty())
+    {
+      out = {};
+    }
+  }
+  // Trim empty rows at both ends so rows() is tight.
+  size_t lead = 0;
+  while (lead < rows_.size() && rows_[lead].isEmpty())
+  {
+    ++lead;
+  }
+  size_t trail = rows_.size();
+  while (trail > lead && rows_[trail - 1].isEmpty())
+  {
+    --trail;
+  }
+  rows_.erase(rows_.begin() + trail, rows_.end());
+  rows_.erase(rows_.begin(), rows_.begin() + lead);
+  first_ += static_cast<int32_t>(lead);
+}
+
+} // namespace slic

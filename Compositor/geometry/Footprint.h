@@ -1,0 +1,60 @@
+#pragma once
+// The pixels a rank's hull covers, one interval per row.
+//
+// Pixel (x, y) is covered when its centre (x + 0.5, y + 0.5) lies in the closed hull. With a
+// margin m, only covered pixels within m of the viewport count, and the footprint of row y is
+// [min x0 - m, max x1 + m) over their rows y - m .. y + m, clipped to the viewport: a conservative
+// dilation that keeps every row a single interval.
+#include "geometry/ConvexHull.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace slic
+{
+
+struct RowInterval
+{
+  int32_t x0 = 0;
+  int32_t x1 = 0; // exclusive
+  bool isEmpty() const { return x1 <= x0; }
+  int32_t length() const { return isEmpty() ? 0 : x1 - x0; }
+};
+
+struct RowRange
+{
+  int32_t begin = 0;
+  int32_t end = 0; // exclusive
+  bool isEmpty() const { return end <= begin; }
+};
+
+// The horizontal extent of the closed convex polygon on the line y = yc, as pixel columns whose
+// centres lie inside it. Every rank evaluates this with the same code on the same doubles, so
+// their spans agree to the pixel. Not clamped to a viewport.
+bool hullExtentAt(const Polygon& hull, double yc, double& xLeft, double& xRight);
+
+class Footprint
+{
+public:
+  // Rasterises the hull into rows [window.begin, window.end) of a width x height viewport.
+  void rasterize(const Polygon& hull, int width, int height, int margin, RowRange window);
+  void clear();
+
+  RowRange rows() const { return { first_, first_ + static_cast<int32_t>(rows_.size()) }; }
+  RowInterval row(int32_t y) const
+  {
+    const int32_t index = y - first_;
+    return (index >= 0 && index < static_cast<int32_t>(rows_.size())) ? rows_[index] : RowInterval{};
+  }
+  bool isEmpty() const { return rows_.empty(); }
+  int64_t pixelCount() const;
+
+private:
+  RowInterval coveredColumns(const Polygon& hull, int32_t y, int width, int margin) const;
+
+  int32_t first_ = 0;
+  std::vector<RowInterval> rows_;
+  std::vector<RowInterval> undilated_; // scratch, reused
+};
+
+} // namespace slic

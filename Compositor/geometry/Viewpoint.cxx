@@ -1,0 +1,55 @@
+#include "geometry/Viewpoint.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace slic
+{
+namespace
+{
+// The vector orthogonal to three rows of a 4x4 matrix: the 4-D cross product by cofactors.
+Eigen::Vector4d nullVectorOfRows(const Eigen::Matrix4d& m, int r0, int r1, int r2)
+{
+  Eigen::Matrix<double, 3, 4> rows;
+  rows.row(0) = m.row(r0);
+  rows.row(1) = m.row(r1);
+  rows.row(2) = m.row(r2);
+  Eigen::Vector4d result;
+  for (int column = 0; column < 4; ++column)
+  {
+    Eigen::Matrix3d minor;
+    for (int c = 0, k = 0; c < 4; ++c)
+    {
+      if (c != column)
+      {
+        minor.col(k++) = rows.col(c);
+      }
+    }
+    result[column] = ((column % 2) ? -1.0 : 1.0) * minor.determinant();
+  }
+  return result;
+}
+} // namespace
+
+Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection)
+{
+  const Eigen::Vector4d eye = nullVectorOfRows(viewProjection, 0, 1, 3);
+  Viewpoint viewpoint;
+  const double scale = eye.head<3>().norm();
+  if (std::abs(eye.w()) > 1e-12 * scale)
+  {
+    viewpoint.perspective = true;
+    viewpoint.eye = eye.head<3>() / eye.w();
+    return viewpoint;
+  }
+  Eigen::Vector3d direction = eye.head<3>() / scale;
+  if (viewProjection.block<1, 3>(2, 0).dot(direction) < 0.0)
+  {
+    direction = -direction;
+  }
+  viewpoint.direction = direction;
+  return viewpoint;
+}
+
+} // namespace slic

@@ -1,0 +1,21 @@
+#pragma once
+// Where a view-projection matrix looks from: an eye point (perspective) or a direction
+// (orthographic). Visibility ordering needs nothing else.
+#include <Eigen/Core>
+
+namespace slic
+{
+
+struct Viewpoint
+{
+  bool perspective = false;
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();       // perspective only
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero(); // orthographic only: away from the viewer
+};
+
+// The eye is the homogeneous point that maps to clip x = y = w = 0: the null vector of rows 0, 1
+// and 3 of the matrix. When its w is zero the projection is orthographic and the null vector is
+// the viewing direction, oriented so that depth (clip z) grows along it.
+Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection);
+
+} // namespace slic

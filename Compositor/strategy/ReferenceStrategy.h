@@ -1,0 +1,26 @@
+#pragma once
+// The serial reference: every rank sends its whole image to the host, which blends them pixel by
+// pixel in visibility order (or keeps the nearest depth). Slow and simple, so it is the yardstick.
+#include "strategy/Strategy.h"
+
+namespace slic
+{
+
+class ReferenceStrategy final : public Strategy
+{
+public:
+  explicit ReferenceStrategy(Communicator& communicator) : Strategy(communicator) {}
+  StrategySupport support() const override { return { "reference", true, true, true }; }
+
+protected:
+  void compositeFrame(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
+
+private:
+  void blendImages(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
+  const uint8_t* imageOf(int rank, const PreparedFrame& frame, const ConstImageView& local) const;
+
+  std::vector<uint8_t> gathered_; // every other rank's wire image, in rank order (host only)
+};
+
+} // namespace slic

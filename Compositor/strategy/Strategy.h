@@ -1,0 +1,62 @@
+#pragma once
+// The one interface every compositing algorithm implements, after IceT's single-image strategies:
+// given the frame description and this rank's image, leave the final image on the host and
+// report what it cost. Strategies keep their scratch buffers across frames.
+#include "strategy/FrameValidation.h"
+#include "strategy/Statistics.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace slic
+{
+
+enum class AssignmentRule
+{
+  Paper,     // cover[((x0 + y) * P) mod k]
+  HostAware, // (later) the host keeps overlap spans when that saves bytes without costing ingress
+};
+
+struct StrategyOptions
+{
+  AssignmentRule assignment = AssignmentRule::Paper;
+};
+
+class Strategy
+{
+public:
+  explicit Strategy(Communicator& communicator) : communicator_(communicator) {}
+  virtual ~Strategy() = default;
+  Strategy(const Strategy&) = delete;
+  Strategy& operator=(const Strategy&) = delete;
+
+  virtual StrategySupport support() const = 0;
+
+  // Collective. On the host rank, result receives the final image (background is transparent
+  // black, far depth); elsewhere result is not touched and may be empty. Throws FrameError on
+  // every rank together when the frame is invalid.
+  const Statistics& composite(const FrameDescription& frame, const ConstImageView& local, const ImageView& result);
+
+  const Statistics& statistics() const { return statistics_; }
+  Communicator& communicator() const { return communicator_; }
+
+protected:
+  virtual void compositeFrame(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) = 0;
+
+private:
+  Communicator& communicator_;
+  PreparedFrame prepared_;
+  Statistics statistics_;
+};
+
+// The strategies by name: "slic", "reference". Returns null for an unknown name.
+std::unique_ptr<Strategy> createStrategy(
+  const std::string& name, Communicator& communicator, const StrategyOptions& options = {});
+std::vector<std::string> strategyNames();
+
+// Sets every pixel of the host's result to background before spans are written into it.
+void clearToBackground(const ImageView& result, CompositeMode mode);
+
+} // namespace slic

@@ -1,0 +1,113 @@
+#include "transport/Communicator.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace slic
+{
+namespace
+{
+void check(int status, const char* what)
+{
+  if (status != MPI_SUCCESS)
+  {
+    throw std::runtime_error(std::string("SLIC: ") + what + " failed");
+  }
+}
+
+size_t chunkCount(size_t bytes)
+{
+  return (bytes + Communicator::ChunkBytes - 1) / Communicator::ChunkBytes;
+}
+} // namespace
+
+Communicator::Communicator(MPI_Comm comm)
+{
+  check(MPI_Comm_dup(comm, &comm_), "MPI_Comm_dup");
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+}
+
+Communicator::~Communicator()
+{
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized && comm_ != MPI_COMM_NULL)
+  {
+    MPI_Comm_free(&comm_);
+  }
+}
+
+void Communicator::postSend(RequestSet& set, int destination, int tag, const void* data, size_t bytes)
+{
+  const char* cursor = static_cast<const char*>(data);
+  for (size_t chunk = 0, chunks = chunkCount(bytes); chunk < chunks; ++chunk)
+  {
+    const size_t length = std::min(ChunkBytes, bytes - chunk * ChunkBytes);
+    set.requests_.emplace_back();
+    check(MPI_Isend(cursor, static_cast<int>(length), MPI_BYTE, destination, tag, comm_, &set.requests_.back()),
+      "MPI_Isend");
+    cursor += length;
+    ++traffic_.messagesSent;
+  }
+  traffic_.bytesSent += bytes;
+}
+
+void Communicator::postReceive(RequestSet& set, int source, int tag, void* data, size_t bytes)
+{
+  char* cursor = static_cast<char*>(data);
+  for (size_t chunk = 0, chunks = chunkCount(bytes); chunk < chunks; ++chunk)
+  {
+    const size_t length = std::min(ChunkBytes, bytes - chunk * ChunkBytes);
+    set.requests_.emplace_back();
+    check(MPI_Irecv(cursor, static_cast<int>(length), MPI_BYTE, source, tag, comm_, &set.requests_.back()),
+      "MPI_Irecv");
+    cursor += length;
+    ++traffic_.messagesReceived;
+  }
+  traffic_.bytesReceived += bytes;
+}
+
+void Communicator::waitAll(RequestSet& set)
+{
+  if (!set.requests_.empty())
+  {
+    check(MPI_Waitall(static_cast<int>(set.requests_.size()), set.requests_.data(), MPI_STATUSES_IGNORE),
+      "MPI_Waitall");
+  }
+  set.requests_.clear();
+}
+
+void Communicator::barrier()
+{
+  check(MPI_Barrier(comm_), "MPI_Barrier");
+}
+
+void Communicator::allReduceMax(uint64_t* values, int count)
+{
+  check(MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_UINT64_T, MPI_MAX, comm_), "MPI_Allreduce");
+}
+
+void Communicator::allReduceMax(double* values, int count)
+{
+  check(MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce");
+}
+
+void Communicator::allReduceSum(uint64_t* values, int count)
+{
+  check(MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_UINT64_T, MPI_SUM, comm_), "MPI_Allreduce");
+}
+
+void Communicator::allGather(const void* local, size_t bytes, void* all)
+{
+  check(MPI_Allgather(local, static_cast<int>(bytes), MPI_BYTE, all, static_cast<int>(bytes), MPI_BYTE, comm_),
+    "MPI_Allgather");
+}
+
+double Communicator::now() const
+{
+  return MPI_Wtime();
+}
+
+} // namespace slic

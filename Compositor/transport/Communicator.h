@@ -1,0 +1,70 @@
+#pragma once
+// The only code that talks to MPI. Nonblocking point-to-point messages of any size (split below
+// 2^31 bytes), a few small collectives, and counters of everything sent and received.
+#include <mpi.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace slic
+{
+
+struct TrafficCounters
+{
+  uint64_t bytesSent = 0;
+  uint64_t messagesSent = 0;
+  uint64_t bytesReceived = 0;
+  uint64_t messagesReceived = 0;
+};
+
+// Requests posted together and completed together.
+class RequestSet
+{
+public:
+  bool isEmpty() const { return requests_.empty(); }
+
+private:
+  friend class Communicator;
+  std::vector<MPI_Request> requests_;
+};
+
+class Communicator
+{
+public:
+  // Works on a duplicate of comm so that its messages never match the application's. Collective.
+  explicit Communicator(MPI_Comm comm);
+  ~Communicator();
+  Communicator(const Communicator&) = delete;
+  Communicator& operator=(const Communicator&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+  // Zero-byte messages are not sent: a schedule never posts one on either side.
+  void postSend(RequestSet& set, int destination, int tag, const void* data, size_t bytes);
+  void postReceive(RequestSet& set, int source, int tag, void* data, size_t bytes);
+  void waitAll(RequestSet& set);
+
+  void barrier();
+  void allReduceMax(uint64_t* values, int count);
+  void allReduceMax(double* values, int count);
+  void allReduceSum(uint64_t* values, int count);
+  // Every rank's bytes, in rank order, on every rank.
+  void allGather(const void* local, size_t bytes, void* all);
+  double now() const;
+
+  const TrafficCounters& traffic() const { return traffic_; }
+  void resetTraffic() { traffic_ = {}; }
+
+  // Messages at or above this size travel as several MPI messages with the same tag.
+  static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
+
+private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0;
+  int size_ = 1;
+  TrafficCounters traffic_;
+};
+
+} // namespace slic

@@ -1,0 +1,122 @@
+// Projection, near-plane clipping, hulls and viewpoints.
+#include "RandomCases.h"
+#include "geometry/Camera.h"
+#include "geometry/ConvexHull.h"
+#include "geometry/Footprint.h"
+#include "geometry/Projection.h"
+#include "geometry/Viewpoint.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace slic;
+
+namespace
+{
+Box unitBox()
+{
+  Box box;
+  box.min = Eigen::Vector3d::Zero();
+  box.max = Eigen::Vector3d::Ones();
+  return box;
+}
+
+double cross(const Point2& o, const Point2& a, const Point2& b)
+{
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+} // namespace
+
+TEST(ConvexHull, ContainsEveryPointAndIsStrictlyConvex)
+{
+  std::mt19937 random(3);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    std::vector<Point2> points(1 + trial % 40);
+    for (Point2& p : points)
+    {
+      p = { normal(random), normal(random) };
+      if (trial % 5 == 0)
+      {
+        p = p.array().round(); // duplicates and collinear runs
+      }
+    }
+    const Polygon hull = convexHull(points);
+    if (hull.size() < 3)
+    {
+      continue;
+    }
+    for (size_t i = 0; i < hull.size(); ++i)
+    {
+      const Point2& a = hull[i];
+      const Point2& b = hull[(i + 1) % hull.size()];
+      EXPECT_GT(cross(a, b, hull[(i + 2) % hull.size()]), 0.0);
+      for (const Point2& p : points)
+      {
+        EXPECT_GE(cross(a, b, p), -1e-12);
+      }
+    }
+  }
+}
+
+TEST(ConvexHull, DegenerateInputs)
+{
+  EXPECT_TRUE(convexHull({}).empty());
+  EXPECT_EQ(convexHull({ { 1, 1 }, { 1, 1 } }).size(), 1u);
+  EXPECT_EQ(convexHull({ { 0, 0 }, { 1, 1 }, { 2, 2 } }).size(), 2u);
+}
+
+TEST(Projection, BoxBehindTheNearPlaneHasNoFootprint)
+{
+  const Eigen::Matrix4d vp = perspective(1.0, 1.0, 0.1, 100.0) *
+    lookAt(Eigen::Vector3d(0.5, 0.5, -1.0), Eigen::Vector3d(0.5, 0.5, -5.0), Eigen::Vector3d::UnitY());
+  EXPECT_TRUE(projectBox(unitBox(), vp, 64, 64).empty());
+}
+
+TEST(Projection, EyeInsideTheBoxCoversTheWholeViewport)
+{
+  const Eigen::Matrix4d vp = perspective(1.0, 1.0, 0.01, 100.0) *
+    lookAt(Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(0.3, 0.9, 2.0), Eigen::Vector3d::UnitY());
+  Footprint footprint;
+  footprint.rasterize(projectBox(unitBox(), vp, 33, 17), 33, 17, 0, { 0, 17 });
+  EXPECT_EQ(footprint.pixelCount(), 33 * 17);
+}
+
+TEST(Projection, OrthographicFaceOnViewCoversExactlyThePixelsItsEdgesEnclose)
+{
+  // The unit box seen face-on fills x, y in [0,1] of a view spanning [-1, 3]: pixels 16..31 of 64.
+  const Eigen::Matrix4d vp = orthographic(2.0, 2.0, 0.5, 10.0) *
+    lookAt(Eigen::Vector3d(1.0, 1.0, 5.0), Eigen::Vector3d(1.0, 1.0, 0.0), Eigen::Vector3d::UnitY());
+  Footprint footprint;
+  footprint.rasterize(projectBox(unitBox(), vp, 64, 64), 64, 64, 0, { 0, 64 });
+  EXPECT_EQ(footprint.rows().begin, 16);
+  EXPECT_EQ(footprint.rows().end, 32);
+  EXPECT_EQ(footprint.row(20).x0, 16);
+  EXPECT_EQ(footprint.row(20).x1, 32);
+  // A margin of 2 grows it by two pixels on every side.
+  footprint.rasterize(projectBox(unitBox(), vp, 64, 64), 64, 64, 2, { 0, 64 });
+  EXPECT_EQ(footprint.rows().begin, 14);
+  EXPECT_EQ(footprint.row(14).x0, 14);
+  EXPECT_EQ(footprint.row(14).x1, 34);
+}
+
+TEST(Viewpoint, RecoversThePerspectiveEye)
+{
+  const Eigen::Vector3d eye(3.0, -2.0, 7.5);
+  const Eigen::Matrix4d vp = perspective(0.8, 1.3, 0.2, 50.0) * lookAt(eye, Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d::UnitZ());
+  const Viewpoint viewpoint = viewpointOf(vp);
+  ASSERT_TRUE(viewpoint.perspective);
+  EXPECT_LT((viewpoint.eye - eye).norm(), 1e-9);
+}
+
+TEST(Viewpoint, RecoversTheOrthographicDirection)
+{
+  const Eigen::Vector3d eye(3.0, -2.0, 7.5), target(0.1, 0.2, 0.3);
+  const Eigen::Matrix4d vp = orthographic(2.0, 1.0, 0.2, 50.0) * lookAt(eye, target, Eigen::Vector3d::UnitZ());
+  const Viewpoint viewpoint = viewpointOf(vp);
+  ASSERT_FALSE(viewpoint.perspective);
+  EXPECT_LT((viewpoint.direction - (target - eye).normalized()).norm(), 1e-9);
+}

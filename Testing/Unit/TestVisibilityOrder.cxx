@@ -1,0 +1,84 @@
+// The visibility order against a per-pixel depth sort of where rays enter the boxes.
+#include "RandomCases.h"
+#include "Rays.h"
+#include "geometry/Viewpoint.h"
+#include "schedule/VisibilityOrder.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace slic;
+using namespace slic::testing;
+
+TEST(VisibilityOrder, AgreesWithEntryDepthsAlongRaysForRandomDecompositions)
+{
+  RandomCaseGenerator generator(99);
+  int64_t orderedPairs = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    Box domain;
+    domain.min = Eigen::Vector3d(-1.0, -0.5, 0.2) * (1 + trial % 3);
+    domain.max = domain.min + Eigen::Vector3d(1.5, 2.0, 1.0);
+    const int blocks = 1 + trial % 40;
+    const std::vector<Box> boxes = generator.randomDecomposition(domain, blocks);
+    std::string kind;
+    const int size = 24;
+    const Eigen::Matrix4d vp = generator.randomCamera(boxes, domain, size, size, kind);
+    std::vector<int> order;
+    ASSERT_TRUE(visibilityOrder(boxes, viewpointOf(vp), order)) << "trial " << trial << ", " << kind;
+    ASSERT_EQ(order.size(), boxes.size());
+    std::vector<int> position(boxes.size());
+    for (size_t i = 0; i < order.size(); ++i)
+    {
+      position[order[i]] = int(i);
+    }
+    const PixelRays rays(vp, size, size);
+    for (int y = 0; y < size; ++y)
+    {
+      for (int x = 0; x < size; ++x)
+      {
+        const Ray ray = rays.throughCentre(x, y);
+        std::vector<std::pair<Interval, int>> hits;
+        for (size_t b = 0; b < boxes.size(); ++b)
+        {
+          Interval hit = intersect(ray, boxes[b]);
+          hit.enter = std::max(hit.enter, 0.0);
+          if (hit.leave - hit.enter > 1e-9)
+          {
+            hits.push_back({ hit, int(b) });
+          }
+        }
+        std::sort(hits.begin(), hits.end(), [](const auto& a, const auto& b) { return a.first.enter < b.first.enter; });
+        for (size_t i = 1; i < hits.size(); ++i)
+        {
+          ASSERT_LE(hits[i - 1].first.leave, hits[i].first.enter + 1e-9) << "boxes overlap along a ray";
+          ASSERT_LT(position[hits[i - 1].second], position[hits[i].second])
+            << "trial " << trial << ", " << kind << ": box " << hits[i - 1].second << " is in front of box "
+            << hits[i].second << " at pixel (" << x << "," << y << ")";
+          ++orderedPairs;
+        }
+      }
+    }
+  }
+  EXPECT_GT(orderedPairs, 100000);
+}
+
+TEST(VisibilityOrder, EmptyBoxesComeLastAndOverlapsHaveNoOrder)
+{
+  Box a, b, empty;
+  a.min = { 0, 0, 0 };
+  a.max = { 1, 1, 1 };
+  b.min = { 1, 0, 0 };
+  b.max = { 2, 1, 1 };
+  Viewpoint fromRight;
+  fromRight.perspective = true;
+  fromRight.eye = { 5, 0.5, 0.5 };
+  std::vector<int> order;
+  ASSERT_TRUE(visibilityOrder({ a, empty, b }, fromRight, order));
+  EXPECT_EQ(order, (std::vector<int>{ 2, 0, 1 }));
+
+  Box overlapping = b;
+  overlapping.min.x() = 0.5;
+  EXPECT_FALSE(visibilityOrder({ a, overlapping }, fromRight, order));
+}
