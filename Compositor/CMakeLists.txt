@@ -8,6 +8,7 @@ add_library(slic
   geometry/Viewpoint.cxx
   schedule/AssignmentPolicy.cxx
   schedule/Decomposition.cxx
+  schedule/FrameScheduler.cxx
   schedule/Schedule.cxx
   schedule/VisibilityOrder.cxx
   image/Image.cxx

@@ -7,30 +7,45 @@
 namespace slic
 {
 
-bool hullExtentAt(const Polygon& hull, double yc, double& xLeft, double& xRight)
+void HullEdges::assign(const Polygon& hull)
 {
-  xLeft = std::numeric_limits<double>::infinity();
-  xRight = -std::numeric_limits<double>::infinity();
+  edges_.clear();
+  yMin_ = std::numeric_limits<double>::infinity();
+  yMax_ = -std::numeric_limits<double>::infinity();
   const size_t n = hull.size();
   for (size_t i = 0; i < n; ++i)
   {
     const Point2& a = hull[i];
     const Point2& b = hull[(i + 1) % n];
+    // Always interpolate from the lower end so that an edge gives one x for one yc, whoever asks.
     const Point2& low = a.y() <= b.y() ? a : b;
     const Point2& high = a.y() <= b.y() ? b : a;
-    if (yc < low.y() || yc > high.y())
+    const double rise = high.y() - low.y();
+    const double slope = rise > 0.0 ? (high.x() - low.x()) / rise : 0.0;
+    edges_.push_back({ low.y(), high.y(), low.x(), slope, high.x() });
+    yMin_ = std::min(yMin_, low.y());
+    yMax_ = std::max(yMax_, high.y());
+  }
+}
+
+bool HullEdges::extentAt(double yc, double& xLeft, double& xRight) const
+{
+  xLeft = std::numeric_limits<double>::infinity();
+  xRight = -std::numeric_limits<double>::infinity();
+  for (const Edge& edge : edges_)
+  {
+    if (yc < edge.yLow || yc > edge.yHigh)
     {
       continue;
     }
-    if (low.y() == high.y())
+    if (edge.yLow == edge.yHigh)
     {
       // A horizontal edge (or a single point) on the line: both ends are inside.
-      xLeft = std::min({ xLeft, low.x(), high.x() });
-      xRight = std::max({ xRight, low.x(), high.x() });
+      xLeft = std::min({ xLeft, edge.xLow, edge.xHigh });
+      xRight = std::max({ xRight, edge.xLow, edge.xHigh });
       continue;
     }
-    // Always interpolate from the lower end so that an edge gives one x for one yc, whoever asks.
-    const double x = low.x() + (yc - low.y()) * (high.x() - low.x()) / (high.y() - low.y());
+    const double x = edge.xLow + (yc - edge.yLow) * edge.slope;
     xLeft = std::min(xLeft, x);
     xRight = std::max(xRight, x);
   }
@@ -53,10 +68,10 @@ int64_t Footprint::pixelCount() const
   return count;
 }
 
-RowInterval Footprint::coveredColumns(const Polygon& hull, int32_t y, int width, int margin) const
+RowInterval Footprint::coveredColumns(int32_t y, int width, int margin) const
 {
   double xLeft, xRight;
-  if (!hullExtentAt(hull, y + 0.5, xLeft, xRight))
+  if (!edges_.extentAt(y + 0.5, xLeft, xRight))
   {
     return {};
   }
@@ -80,12 +95,8 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
   {
     return;
   }
-  double yMin = hull[0].y(), yMax = hull[0].y();
-  for (const Point2& p : hull)
-  {
-    yMin = std::min(yMin, p.y());
-    yMax = std::max(yMax, p.y());
-  }
+  edges_.assign(hull);
+  const double yMin = edges_.yMin(), yMax = edges_.yMax();
   // Rows whose centre line meets the hull, clamped (as doubles) to the dilated viewport.
   const double lowest = -1.0 - margin;
   const double highest = height + 1.0 + margin;
@@ -102,7 +113,7 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
   undilated_.resize(std::max(0, undilatedEnd - undilatedBegin));
   for (int32_t y = undilatedBegin; y < undilatedEnd; ++y)
   {
-    undilated_[y - undilatedBegin] = coveredColumns(hull, y, width, margin);
+    undilated_[y - undilatedBegin] = coveredColumns(y, width, margin);
   }
 
   first_ = begin;

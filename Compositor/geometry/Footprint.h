@@ -28,10 +28,26 @@ struct RowRange
   bool isEmpty() const { return end <= begin; }
 };
 
-// The horizontal extent of the closed convex polygon on the line y = yc, as pixel columns whose
-// centres lie inside it. Every rank evaluates this with the same code on the same doubles, so
-// their spans agree to the pixel. Not clamped to a viewport.
-bool hullExtentAt(const Polygon& hull, double yc, double& xLeft, double& xRight);
+// A convex polygon's edges prepared for crossing many horizontal lines. Every rank evaluates the
+// crossings with the same code on the same doubles, so their spans agree to the pixel.
+class HullEdges
+{
+public:
+  void assign(const Polygon& hull);
+  // The closed polygon's extent on the line y = yc; false when the line misses it.
+  bool extentAt(double yc, double& xLeft, double& xRight) const;
+  double yMin() const { return yMin_; }
+  double yMax() const { return yMax_; }
+
+private:
+  struct Edge
+  {
+    double yLow, yHigh, xLow, slope; // x = xLow + (yc - yLow) * slope; slope 0 and both ends for horizontal
+    double xHigh;
+  };
+  std::vector<Edge> edges_;
+  double yMin_ = 0.0, yMax_ = -1.0;
+};
 
 class Footprint
 {
@@ -50,11 +66,12 @@ public:
   int64_t pixelCount() const;
 
 private:
-  RowInterval coveredColumns(const Polygon& hull, int32_t y, int width, int margin) const;
+  RowInterval coveredColumns(int32_t y, int width, int margin) const;
 
   int32_t first_ = 0;
   std::vector<RowInterval> rows_;
   std::vector<RowInterval> undilated_; // scratch, reused
+  HullEdges edges_;                    // scratch, reused
 };
 
 } // namespace slic

@@ -52,15 +52,16 @@ struct BasicImageView
   size_t pixelIndex(int32_t x, int32_t y) const { return size_t(y) * size_t(width) + size_t(x); }
   Byte* colorAt(int32_t x, int32_t y) const { return color + pixelIndex(x, y) * colorBytesPerPixel(format); }
   Depth* depthAt(int32_t x, int32_t y) const { return depth + pixelIndex(x, y); }
+
+  // A writable view reads as a read-only one.
+  operator BasicImageView<const Byte, const Depth>() const
+  {
+    return { format, width, height, color, colorBytes, depth, depthCount };
+  }
 };
 
 using ImageView = BasicImageView<uint8_t, float>;
 using ConstImageView = BasicImageView<const uint8_t, const float>;
-
-inline ConstImageView asConst(const ImageView& view)
-{
-  return { view.format, view.width, view.height, view.color, view.colorBytes, view.depth, view.depthCount };
-}
 
 class Image
 {

@@ -1,7 +1,6 @@
 #include "strategy/SLICStrategy.h"
 
 #include "blend/Blend.h"
-#include "geometry/Projection.h"
 #include "image/SpanPacking.h"
 
 #include <algorithm>
@@ -40,7 +39,7 @@ void SLICStrategy::compositeFrame(
   const bool isHost = comm.rank() == frame.description->hostRank;
   const double start = comm.now();
   computeSchedule(frame);
-  statistics.spans = schedule_.spans.size();
+  statistics.spans = schedule().spans.size();
   const double scheduled = comm.now();
   statistics.seconds.schedule = scheduled - start;
 
@@ -77,27 +76,7 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
 {
   const FrameDescription& d = *frame.description;
   const int me = communicator().rank();
-  const bool isHost = me == d.hostRank;
-  footprints_.resize(d.bounds.size());
-  footprints_[me].rasterize(
-    projectBox(d.bounds[me], d.viewProjection, d.width, d.height), d.width, d.height, d.marginPixels, { 0, d.height });
-  // A rank only needs the others' footprints on its own rows; the host needs them everywhere.
-  const RowRange window = isHost ? RowRange{ 0, d.height } : footprints_[me].rows();
-  for (size_t rank = 0; rank < d.bounds.size(); ++rank)
-  {
-    if (int(rank) == me)
-    {
-      continue;
-    }
-    if (window.isEmpty())
-    {
-      footprints_[rank].clear();
-      continue;
-    }
-    footprints_[rank].rasterize(projectBox(d.bounds[rank], d.viewProjection, d.width, d.height), d.width,
-      d.height, d.marginPixels, window);
-  }
-  builder_.build(footprints_, isHost ? ScheduleBuilder::AllRanks : me, *policy_, schedule_);
+  scheduler_.compute(d.bounds, { d.width, d.height, d.viewProjection, d.marginPixels }, me, me == d.hostRank, *policy_);
 }
 
 void SLICStrategy::sizeMessages(const PreparedFrame& frame)
@@ -110,11 +89,11 @@ void SLICStrategy::sizeMessages(const PreparedFrame& frame)
   pieceReceiveBytes_.assign(ranks, 0);
   resultReceiveBytes_.assign(ranks, 0);
   resultSendBytes_ = 0;
-  for (const Span& span : schedule_.spans)
+  for (const Span& span : schedule().spans)
   {
     const size_t bytes = size_t(span.length()) * pixelBytes;
-    const int32_t* cover = schedule_.cover(span);
-    const bool mine = me != host || schedule_.covers(span, me);
+    const int32_t* cover = schedule().cover(span);
+    const bool mine = me != host || schedule().covers(span, me);
     if (mine && span.coverCount == 1 && me != host)
     {
       pieceSendBytes_[host] += bytes;
@@ -194,12 +173,12 @@ void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView&
   pieces_.clear();
   blendJobs_.clear();
   assemblyJobs_.clear();
-  for (uint32_t index = 0; index < schedule_.spans.size(); ++index)
+  for (uint32_t index = 0; index < schedule().spans.size(); ++index)
   {
-    const Span& span = schedule_.spans[index];
+    const Span& span = schedule().spans[index];
     const size_t bytes = size_t(span.length()) * pixelBytes;
-    const int32_t* cover = schedule_.cover(span);
-    const bool mine = me != host || schedule_.covers(span, me);
+    const int32_t* cover = schedule().cover(span);
+    const bool mine = me != host || schedule().covers(span, me);
     const int32_t destination = span.coverCount == 1 ? host : span.compositor;
     if (mine && destination != me)
     {
@@ -231,12 +210,12 @@ void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView&
 void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local,
   const ImageView& result, std::vector<size_t>& receiveCursor, size_t& resultCursor)
 {
-  const Span& span = schedule_.spans[spanIndex];
+  const Span& span = schedule().spans[spanIndex];
   const int me = communicator().rank();
   const size_t colorBytes = size_t(span.length()) * frame.layout.colorBytes();
   const size_t bytes = size_t(span.length()) * frame.layout.wireBytes();
   const bool depth = frame.layout.hasDepth();
-  const int32_t* cover = schedule_.cover(span);
+  const int32_t* cover = schedule().cover(span);
   orderedCover_.assign(cover, cover + span.coverCount);
   std::sort(orderedCover_.begin(), orderedCover_.end(),
     [&](int32_t a, int32_t b) { return frame.orderPosition[a] < frame.orderPosition[b]; });
@@ -272,7 +251,7 @@ void SLICStrategy::blendSpans(const PreparedFrame& frame, Statistics& statistics
   const PixelLayout& layout = frame.layout;
   for (const BlendJob& job : blendJobs_)
   {
-    const Span& span = schedule_.spans[job.span];
+    const Span& span = schedule().spans[job.span];
     const size_t count = size_t(span.length());
     const Piece* piece = pieces_.data() + job.firstPiece;
     std::memcpy(job.color, piece[0].color, count * layout.colorBytes());
@@ -299,7 +278,7 @@ void SLICStrategy::assemble(const PreparedFrame& frame, const ConstImageView& lo
 {
   for (const AssemblyJob& job : assemblyJobs_)
   {
-    const Span& span = schedule_.spans[job.span];
+    const Span& span = schedule().spans[job.span];
     if (job.wire)
     {
       unpackSegment(job.wire, frame.layout, span.y, span.x0, span.x1, result);

@@ -7,7 +7,7 @@
 // Two messages at most per pair of ranks per frame: pieces (and no-overlap spans), then results.
 #include "geometry/Footprint.h"
 #include "schedule/AssignmentPolicy.h"
-#include "schedule/Schedule.h"
+#include "schedule/FrameScheduler.h"
 #include "strategy/Strategy.h"
 
 #include <memory>
@@ -22,8 +22,8 @@ public:
   StrategySupport support() const override { return { "slic", true, true, true }; }
 
   // The last frame's schedule on this rank: its own spans, or every span on the host.
-  const Schedule& schedule() const { return schedule_; }
-  const std::vector<Footprint>& footprints() const { return footprints_; }
+  const Schedule& schedule() const { return scheduler_.schedule(); }
+  const std::vector<Footprint>& footprints() const { return scheduler_.footprints(); }
 
 protected:
   void compositeFrame(
@@ -61,9 +61,7 @@ private:
   void assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
 
   std::unique_ptr<AssignmentPolicy> policy_;
-  ScheduleBuilder builder_;
-  std::vector<Footprint> footprints_;
-  Schedule schedule_;
+  FrameScheduler scheduler_;
 
   // Per peer byte counts and offsets into the matching buffer; reused across frames.
   std::vector<size_t> pieceSendBytes_, pieceSendOffset_;

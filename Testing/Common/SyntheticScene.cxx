@@ -60,12 +60,14 @@ void writePixel(Image& image, int x, int y, const Eigen::Vector4d& rgba, float d
 std::vector<Eigen::Vector3d> sphereDirections(int count)
 {
   std::vector<Eigen::Vector3d> directions;
+  // A fixed tilt keeps the lattice off the axes, so that even a single view is oblique.
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
   const double golden = M_PI * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < count; ++i)
   {
     const double z = 1.0 - (i + 0.5) * 2.0 / count;
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    directions.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    directions.push_back(tilt * Eigen::Vector3d(r * std::cos(golden * i), r * std::sin(golden * i), z));
   }
   return directions;
 }
@@ -74,11 +76,12 @@ Eigen::Matrix4d orbitCamera(const Box& domain, const Eigen::Vector3d& direction,
 {
   const Eigen::Vector3d centre = 0.5 * (domain.min + domain.max);
   const double radius = 0.5 * (domain.max - domain.min).norm();
-  const double distance = 2.6 * radius;
+  const double fovY = 30.0 * M_PI / 180.0;
+  const double distance = 1.05 * radius / std::sin(0.5 * fovY); // the bounding sphere fits the view
   const Eigen::Vector3d eye = centre + distance * direction.normalized();
   const Eigen::Vector3d up = std::abs(direction.normalized().z()) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
   const double aspect = double(std::max(width, 1)) / double(std::max(height, 1));
-  return perspective(30.0 * M_PI / 180.0, aspect, distance - 1.01 * radius, distance + 1.01 * radius) *
+  return perspective(fovY, aspect, distance - 1.01 * radius, distance + 1.01 * radius) *
     lookAt(eye, centre, up);
 }
 

@@ -1,0 +1,16 @@
+# Each MPI test runs at every rank count the design names, oversubscribing the 2-core machine.
+set(SLIC_MPI_RANK_COUNTS 1 2 3 4 5 7 8 CACHE STRING "Rank counts for the MPI tests")
+set(mpi_tests
+  TestSLICMatchesReference
+  TestSLICTraffic
+)
+foreach(test IN LISTS mpi_tests)
+  add_executable(${test} ${test}.cxx MPITestMain.cxx)
+  target_link_libraries(${test} PRIVATE slic_testing GTest::gtest)
+  foreach(ranks IN LISTS SLIC_MPI_RANK_COUNTS)
+    add_test(NAME mpi.${test}.np${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${test}> ${MPIEXEC_POSTFLAGS})
+    set_tests_properties(mpi.${test}.np${ranks} PROPERTIES LABELS mpi TIMEOUT 900 PROCESSORS 2)
+  endforeach()
+endforeach()

@@ -1,0 +1,21 @@
+add_executable(slic-bench SlicBench.cxx BenchOptions.cxx LowerBounds.cxx)
+target_link_libraries(slic-bench PRIVATE slic_testing)
+if(SLIC_ENABLE_VTK)
+  target_sources(slic-bench PRIVATE PNGOutput.cxx)
+  target_compile_definitions(slic-bench PRIVATE SLIC_BENCH_PNG=1)
+  target_link_libraries(slic-bench PRIVATE VTK::IOImage VTK::CommonDataModel)
+endif()
+
+add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx)
+target_link_libraries(slic-schedule-bench PRIVATE slic_testing)
+
+# The benchmarks must at least run: a tiny smoke run of each, not timed.
+add_test(NAME mpi.slic-bench.smoke
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
+          --algorithm slic,reference --size 64x48 --views 2 --frames 2 --format rgba32f
+          --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv)
+set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
+  FAIL_REGULAR_EXPRESSION "error:")
+add_test(NAME unit.slic-schedule-bench.smoke
+  COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3)
+set_tests_properties(unit.slic-schedule-bench.smoke PROPERTIES LABELS unit TIMEOUT 300)

@@ -5,6 +5,7 @@
 #include "Rays.h"
 #include "geometry/Projection.h"
 #include "schedule/AssignmentPolicy.h"
+#include "schedule/FrameScheduler.h"
 #include "schedule/Schedule.h"
 
 #include <gtest/gtest.h>
@@ -197,24 +198,15 @@ void expectSpansMatchFootprints(const RandomCase& c, const std::vector<Footprint
 
 // A rank that builds only its own spans, from footprints restricted to its own rows, must get the
 // host's spans that it covers, identical to the pixel and the same compositor.
-void expectLocalSchedulesAgree(const RandomCase& c, const std::vector<Polygon>& hulls, const Schedule& full,
-  const std::string& what)
+void expectLocalSchedulesAgree(const RandomCase& c, const Schedule& full, const std::string& what)
 {
   const PaperAssignment policy;
-  ScheduleBuilder builder;
-  std::vector<Footprint> footprints(c.boxes.size());
-  Schedule local;
+  FrameScheduler scheduler;
+  const ViewGeometry view{ c.width, c.height, c.viewProjection, c.margin };
   for (int32_t rank = 0; rank < int32_t(c.boxes.size()); ++rank)
   {
-    footprints[rank].rasterize(hulls[rank], c.width, c.height, c.margin, { 0, c.height });
-    for (size_t other = 0; other < c.boxes.size(); ++other)
-    {
-      if (int32_t(other) != rank)
-      {
-        footprints[other].rasterize(hulls[other], c.width, c.height, c.margin, footprints[rank].rows());
-      }
-    }
-    builder.build(footprints, rank, policy, local);
+    scheduler.compute(c.boxes, view, rank, false, policy);
+    const Schedule& local = scheduler.schedule();
     size_t next = 0;
     for (const Span& span : full.spans)
     {
@@ -258,7 +250,7 @@ void checkCase(const RandomCase& c, int index, Tally& tally)
   {
     return;
   }
-  expectLocalSchedulesAgree(c, hulls, full, what);
+  expectLocalSchedulesAgree(c, full, what);
   ++tally.cases;
 }
 } // namespace

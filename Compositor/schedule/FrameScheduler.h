@@ -1,0 +1,40 @@
+#pragma once
+// One rank's share of SLIC's scheduling for a frame: project every box, rasterise the footprints
+// it needs, and build its spans. The host builds every span, since it must know what it receives.
+#include "geometry/Box.h"
+#include "geometry/Footprint.h"
+#include "schedule/Schedule.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace slic
+{
+
+class AssignmentPolicy;
+
+struct ViewGeometry
+{
+  int32_t width = 0;
+  int32_t height = 0;
+  Eigen::Matrix4d viewProjection = Eigen::Matrix4d::Identity();
+  int32_t marginPixels = 0;
+};
+
+class FrameScheduler
+{
+public:
+  void compute(const std::vector<Box>& bounds, const ViewGeometry& view, int32_t rank, bool wholeFrame,
+    const AssignmentPolicy& policy);
+
+  const std::vector<Footprint>& footprints() const { return footprints_; }
+  const Schedule& schedule() const { return schedule_; }
+
+private:
+  ScheduleBuilder builder_;
+  std::vector<Footprint> footprints_;
+  Schedule schedule_;
+};
+
+} // namespace slic

@@ -1,0 +1,45 @@
+#pragma once
+// One composited frame of the synthetic scene on every rank of MPI_COMM_WORLD.
+#include "SyntheticScene.h"
+#include "strategy/Strategy.h"
+
+#include <string>
+
+namespace slic::testing
+{
+
+struct SceneFrame
+{
+  FrameDescription frame;
+  Image local;
+  Image result; // sized on the host only
+
+  SceneFrame(const Communicator& comm, int width, int height, PixelFormat format, int view, int emptyRanks,
+    int hostRank, CompositeMode mode = CompositeMode::Over)
+  {
+    frame.width = width;
+    frame.height = height;
+    frame.mode = mode;
+    frame.hostRank = hostRank;
+    frame.bounds = cubeBlocks(comm.size(), emptyRanks);
+    Box cube;
+    cube.min = Eigen::Vector3d::Zero();
+    cube.max = Eigen::Vector3d::Ones();
+    frame.viewProjection = orbitCamera(cube, sphereDirections(7)[view % 7], width, height);
+    const bool depth = mode == CompositeMode::ZBuffer;
+    local.resize(format, width, height, depth);
+    renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, mode, local);
+    if (comm.rank() == hostRank)
+    {
+      result.resize(format, width, height, depth);
+    }
+  }
+
+  std::string describe() const
+  {
+    return std::to_string(frame.width) + "x" + std::to_string(frame.height) + " " + toString(local.view().format) +
+      " host " + std::to_string(frame.hostRank);
+  }
+};
+
+} // namespace slic::testing

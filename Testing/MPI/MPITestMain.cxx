@@ -1,0 +1,26 @@
+// GoogleTest under MPI: every rank runs every test, only rank 0 prints, and the process fails
+// when any rank saw a failure.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+int main(int argc, char** argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0)
+  {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int failed = RUN_ALL_TESTS() != 0;
+  int anyFailed = 0;
+  MPI_Allreduce(&failed, &anyFailed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (rank == 0 && anyFailed && !failed)
+  {
+    std::fprintf(stderr, "A test failed on another rank (run with --gtest_filter to narrow it down).\n");
+  }
+  MPI_Finalize();
+  return anyFailed;
+}

@@ -1,0 +1,105 @@
+// SLIC's counted traffic equals what its schedule predicts span by span, and never beats the two
+// lower bounds of DESIGN.md section 2, counted here pixel by pixel.
+#include "MPICase.h"
+#include "strategy/SLICStrategy.h"
+
+#include <gtest/gtest.h>
+
+using namespace slic;
+using namespace slic::testing;
+
+namespace
+{
+struct Traffic
+{
+  uint64_t sent = 0;
+  uint64_t intoHost = 0;
+};
+
+// Pieces go to compositors; results and no-overlap spans go to the host.
+Traffic predictFromSchedule(const Schedule& schedule, int host, size_t pixelBytes)
+{
+  Traffic traffic;
+  for (const Span& span : schedule.spans)
+  {
+    const uint64_t bytes = uint64_t(span.length()) * pixelBytes;
+    const uint64_t k = span.coverCount;
+    if (k == 1)
+    {
+      const bool remote = schedule.cover(span)[0] != host;
+      traffic.sent += remote ? bytes : 0;
+      traffic.intoHost += remote ? bytes : 0;
+      continue;
+    }
+    traffic.sent += (k - 1) * bytes;
+    if (span.compositor == host)
+    {
+      traffic.intoHost += (k - 1) * bytes;
+    }
+    else
+    {
+      traffic.sent += bytes;
+      traffic.intoHost += bytes;
+    }
+  }
+  return traffic;
+}
+
+Traffic lowerBounds(const std::vector<Footprint>& footprints, int host, int width, int height, size_t pixelBytes)
+{
+  Traffic bound;
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      uint64_t count = 0;
+      for (const Footprint& footprint : footprints)
+      {
+        const RowInterval row = footprint.row(y);
+        count += row.x0 <= x && x < row.x1;
+      }
+      const RowInterval hostRow = footprints[host].row(y);
+      const bool hostCovers = hostRow.x0 <= x && x < hostRow.x1;
+      bound.sent += (count - hostCovers) * pixelBytes;
+      bound.intoHost += (count >= 1 && !(count == 1 && hostCovers)) ? pixelBytes : 0;
+    }
+  }
+  return bound;
+}
+} // namespace
+
+TEST(SLICTraffic, CountsEqualTheSchedulesPredictionAndRespectTheBounds)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  SLICStrategy slic(comm, {});
+  int frames = 0;
+  for (PixelFormat format : { PixelFormat::RGBA8, PixelFormat::RGBA32F })
+  {
+    for (int view = 0; view < 7; ++view)
+    {
+      const int host = view % comm.size();
+      const int emptyRanks = view == 3 && comm.size() > 2 ? 1 : 0;
+      SceneFrame scene(comm, 203 + view, 157, format, view, emptyRanks, host);
+      const Statistics& statistics = slic.composite(scene.frame, scene.local.view(), scene.result.view());
+      const FrameSummary summary = summarize(comm, statistics, host);
+      if (comm.rank() == host)
+      {
+        const size_t pixelBytes = colorBytesPerPixel(format);
+        const Traffic predicted = predictFromSchedule(slic.schedule(), host, pixelBytes);
+        const Traffic bound = lowerBounds(slic.footprints(), host, scene.frame.width, scene.frame.height, pixelBytes);
+        EXPECT_EQ(summary.bytesSentTotal, predicted.sent) << scene.describe();
+        EXPECT_EQ(summary.bytesIntoHost, predicted.intoHost) << scene.describe();
+        EXPECT_EQ(statistics.traffic.bytesReceived, predicted.intoHost);
+        EXPECT_GE(summary.bytesSentTotal, bound.sent) << scene.describe();
+        EXPECT_GE(summary.bytesIntoHost, bound.intoHost) << scene.describe();
+        if (comm.size() > 1 + emptyRanks)
+        {
+          EXPECT_GT(bound.intoHost, 0u) << "a frame that moves nothing proves nothing";
+        }
+        EXPECT_EQ(summary.spansTotal, slic.schedule().spans.size());
+      }
+      ++frames;
+    }
+  }
+  EXPECT_EQ(frames, 14);
+}

@@ -1,0 +1,130 @@
+#include "BenchOptions.h"
+
+#include <sstream>
+
+namespace slic::bench
+{
+namespace
+{
+std::vector<std::string> splitList(const std::string& text)
+{
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');)
+  {
+    if (!item.empty())
+    {
+      items.push_back(item);
+    }
+  }
+  return items;
+}
+
+bool parseInt(const std::string& text, int lowest, int& value)
+{
+  try
+  {
+    size_t used = 0;
+    value = std::stoi(text, &used);
+    return used == text.size() && value >= lowest;
+  }
+  catch (...)
+  {
+    return false;
+  }
+}
+
+bool parseSize(const std::string& text, int& width, int& height)
+{
+  const size_t x = text.find('x');
+  return x != std::string::npos && parseInt(text.substr(0, x), 1, width) && parseInt(text.substr(x + 1), 1, height);
+}
+} // namespace
+
+const char* usage()
+{
+  return "usage: slic-bench [--algorithm slic,reference] [--size WxH] [--views N] [--frames F]\n"
+         "                  [--format rgba8|rgba32f] [--scene boxes] [--empty-ranks E] [--margin M]\n"
+         "                  [--csv PATH] [--png-dir DIR]\n"
+         "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M]\n";
+}
+
+bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& error, bool& wantsHelp)
+{
+  wantsHelp = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h")
+    {
+      wantsHelp = true;
+      return true;
+    }
+    if (i + 1 >= argc)
+    {
+      error = "missing value after " + flag;
+      return false;
+    }
+    const std::string value = argv[++i];
+    bool ok = true;
+    if (flag == "--algorithm")
+    {
+      options.algorithms = splitList(value);
+      ok = !options.algorithms.empty();
+    }
+    else if (flag == "--size")
+    {
+      ok = parseSize(value, options.width, options.height);
+    }
+    else if (flag == "--views")
+    {
+      ok = parseInt(value, 1, options.views);
+    }
+    else if (flag == "--frames")
+    {
+      ok = parseInt(value, 1, options.frames);
+    }
+    else if (flag == "--blocks")
+    {
+      ok = parseInt(value, 1, options.blocks);
+    }
+    else if (flag == "--empty-ranks")
+    {
+      ok = parseInt(value, 0, options.emptyRanks);
+    }
+    else if (flag == "--margin")
+    {
+      ok = parseInt(value, 0, options.margin);
+    }
+    else if (flag == "--format")
+    {
+      ok = parsePixelFormat(value, options.format);
+    }
+    else if (flag == "--scene")
+    {
+      options.scene = value;
+      ok = value == "boxes";
+    }
+    else if (flag == "--csv")
+    {
+      options.csvPath = value;
+    }
+    else if (flag == "--png-dir")
+    {
+      options.pngDirectory = value;
+    }
+    else
+    {
+      error = "unknown option " + flag;
+      return false;
+    }
+    if (!ok)
+    {
+      error = "bad value '" + value + "' for " + flag;
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace slic::bench

@@ -1,0 +1,31 @@
+#pragma once
+// Command-line options shared by the benchmarks.
+#include "image/Image.h"
+
+#include <string>
+#include <vector>
+
+namespace slic::bench
+{
+
+struct BenchOptions
+{
+  std::vector<std::string> algorithms{ "slic", "reference" };
+  int width = 512;
+  int height = 512;
+  int views = 1;
+  int frames = 5;
+  int blocks = 64; // slic-schedule-bench only: ranks are simulated
+  int emptyRanks = 0;
+  int margin = 0;
+  PixelFormat format = PixelFormat::RGBA8;
+  std::string scene = "boxes";
+  std::string csvPath;
+  std::string pngDirectory;
+};
+
+// Returns false with a message in error when the arguments are bad; help sets wantsHelp.
+bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& error, bool& wantsHelp);
+const char* usage();
+
+} // namespace slic::bench

@@ -1,0 +1,255 @@
+// slic-bench: composites the same pre-rendered per-rank images with each algorithm, for a set of
+// views, and reports time, traffic and the lower bounds. Run under mpiexec.
+#include "BenchOptions.h"
+#include "LowerBounds.h"
+#include "SyntheticScene.h"
+#include "schedule/AssignmentPolicy.h"
+#include "strategy/Strategy.h"
+#ifdef SLIC_BENCH_PNG
+#include "PNGOutput.h"
+#endif
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+
+using namespace slic;
+using namespace slic::bench;
+
+namespace
+{
+constexpr int Host = 0;
+
+struct Measurement
+{
+  double seconds = 0.0;         // median over frames of the max over ranks
+  double scheduleSeconds = 0.0; // the same for the schedule phase
+  FrameSummary summary;
+  double maxAbsError = 0.0;
+};
+
+double median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+Measurement measure(Strategy& strategy, const FrameDescription& frame, const Image& local, Image& result,
+  int frames)
+{
+  Communicator& comm = strategy.communicator();
+  std::vector<double> times, scheduleTimes;
+  strategy.composite(frame, local.view(), result.view()); // warm-up: buffers reach their size
+  for (int f = 0; f < frames; ++f)
+  {
+    comm.barrier();
+    const double start = comm.now();
+    const Statistics& statistics = strategy.composite(frame, local.view(), result.view());
+    double elapsed[2] = { comm.now() - start, statistics.seconds.schedule };
+    comm.allReduceMax(elapsed, 2);
+    times.push_back(elapsed[0]);
+    scheduleTimes.push_back(elapsed[1]);
+  }
+  Measurement m;
+  m.seconds = median(times);
+  m.scheduleSeconds = median(scheduleTimes);
+  m.summary = summarize(comm, strategy.statistics(), frame.hostRank);
+  return m;
+}
+
+const char* CsvHeader = "algorithm,ranks,width,height,format,view,time_s,schedule_s,bytes_sent_total,"
+                        "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
+                        "lower_bound_bytes,host_lower_bound_bytes,max_abs_error\n";
+
+void writeRow(std::FILE* out, const std::string& algorithm, int ranks, const FrameDescription& frame,
+  PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
+{
+  const FrameSummary& s = m.summary;
+  std::fprintf(out, "%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6g\n", algorithm.c_str(),
+    ranks, frame.width, frame.height, toString(format), view, m.seconds, m.scheduleSeconds,
+    (unsigned long long)s.bytesSentTotal, (unsigned long long)s.bytesSentMaxRank,
+    (unsigned long long)s.bytesIntoHost, (unsigned long long)s.messagesTotal, (unsigned long long)s.messagesMaxRank,
+    (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
+    m.maxAbsError);
+}
+
+struct Totals
+{
+  double seconds = 0, bytesSent = 0, bytesIntoHost = 0, frameBound = 0, hostBound = 0, worstError = 0;
+  int views = 0;
+};
+
+void printSummary(const BenchOptions& options, int ranks, const std::map<std::string, Totals>& totals)
+{
+  std::printf("\n%d ranks, %dx%d %s, %d view(s), median of %d frame(s) per view; means over views:\n", ranks,
+    options.width, options.height, toString(options.format), options.views, options.frames);
+  std::printf("%-12s %12s %14s %14s %14s %14s %10s\n", "algorithm", "time (s)", "bytes sent", "into host",
+    "sent / bound", "host / bound", "max error");
+  for (const std::string& name : options.algorithms)
+  {
+    const Totals& t = totals.at(name);
+    const double n = std::max(t.views, 1);
+    std::printf("%-12s %12.5f %14.0f %14.0f %14.3f %14.3f %10.3g\n", name.c_str(), t.seconds / n, t.bytesSent / n,
+      t.bytesIntoHost / n, t.frameBound > 0 ? t.bytesSent / t.frameBound : 0.0,
+      t.hostBound > 0 ? t.bytesIntoHost / t.hostBound : 0.0, t.worstError);
+  }
+}
+
+int run(Communicator& comm, const BenchOptions& options)
+{
+  const bool isHost = comm.rank() == Host;
+  std::vector<std::unique_ptr<Strategy>> strategies;
+  for (const std::string& name : options.algorithms)
+  {
+    strategies.push_back(createStrategy(name, comm));
+    if (!strategies.back())
+    {
+      if (isHost)
+      {
+        std::fprintf(stderr, "slic-bench: error: unknown algorithm '%s'\n", name.c_str());
+      }
+      return 2;
+    }
+  }
+  std::FILE* csv = nullptr;
+  if (isHost && !options.csvPath.empty())
+  {
+    csv = std::fopen(options.csvPath.c_str(), "w");
+    if (!csv)
+    {
+      std::fprintf(stderr, "slic-bench: error: cannot write %s\n", options.csvPath.c_str());
+    }
+  }
+  uint64_t csvFailed = isHost && !options.csvPath.empty() && !csv;
+  comm.allReduceMax(&csvFailed, 1);
+  if (csvFailed)
+  {
+    return 2;
+  }
+  if (csv)
+  {
+    std::fputs(CsvHeader, csv);
+  }
+
+  auto reference = createStrategy("reference", comm);
+  FrameDescription frame;
+  frame.width = options.width;
+  frame.height = options.height;
+  frame.hostRank = Host;
+  frame.marginPixels = options.margin;
+  frame.bounds = testing::cubeBlocks(comm.size(), std::min(options.emptyRanks, comm.size() - 1));
+  Box cube;
+  cube.min = Eigen::Vector3d::Zero();
+  cube.max = Eigen::Vector3d::Ones();
+  const auto directions = testing::sphereDirections(options.views);
+  Image local(options.format, options.width, options.height);
+  Image expected, result;
+  if (isHost)
+  {
+    expected.resize(options.format, options.width, options.height);
+    result.resize(options.format, options.width, options.height);
+  }
+  std::map<std::string, Totals> totals;
+  FrameScheduler boundsScheduler;
+  for (int view = 0; view < options.views; ++view)
+  {
+    frame.viewProjection = testing::orbitCamera(cube, directions[view], options.width, options.height);
+    testing::renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, frame.mode, local);
+    reference->composite(frame, local.view(), expected.view());
+    LowerBounds bounds;
+    if (isHost)
+    {
+      boundsScheduler.compute(frame.bounds, { frame.width, frame.height, frame.viewProjection, frame.marginPixels },
+        Host, true, PaperAssignment());
+      bounds = lowerBounds(boundsScheduler.footprints(), frame.height, Host, colorBytesPerPixel(options.format));
+    }
+    for (size_t a = 0; a < strategies.size(); ++a)
+    {
+      const std::string& name = options.algorithms[a];
+      Measurement m = measure(*strategies[a], frame, local, result, options.frames);
+      if (!isHost)
+      {
+        continue;
+      }
+      m.maxAbsError = maxAbsDifference(result.view(), expected.view());
+      if (csv)
+      {
+        writeRow(csv, name, comm.size(), frame, options.format, view, m, bounds);
+      }
+      std::printf("[view %d/%d] %-12s %9.5f s  sent %11llu B  into host %11llu B  bound %11llu B  host bound %11llu B"
+                  "  error %.3g\n",
+        view + 1, options.views, name.c_str(), m.seconds, (unsigned long long)m.summary.bytesSentTotal,
+        (unsigned long long)m.summary.bytesIntoHost, (unsigned long long)bounds.frameBytes,
+        (unsigned long long)bounds.hostBytes, m.maxAbsError);
+      std::fflush(stdout);
+      Totals& t = totals[name];
+      t.seconds += m.seconds;
+      t.bytesSent += double(m.summary.bytesSentTotal);
+      t.bytesIntoHost += double(m.summary.bytesIntoHost);
+      t.frameBound += double(bounds.frameBytes);
+      t.hostBound += double(bounds.hostBytes);
+      t.worstError = std::max(t.worstError, m.maxAbsError);
+      ++t.views;
+#ifdef SLIC_BENCH_PNG
+      if (!options.pngDirectory.empty() && view == 0)
+      {
+        const std::string path = options.pngDirectory + "/" + name + ".png";
+        if (!writePNG(result.view(), path))
+        {
+          std::fprintf(stderr, "slic-bench: error: cannot write %s\n", path.c_str());
+        }
+      }
+#endif
+    }
+  }
+  if (csv)
+  {
+    std::fclose(csv);
+  }
+  if (isHost)
+  {
+    printSummary(options, comm.size(), totals);
+  }
+  return 0;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  MPI_Init(&argc, &argv);
+  int status = 0;
+  {
+    Communicator comm(MPI_COMM_WORLD);
+    BenchOptions options;
+    std::string error;
+    bool help = false;
+    if (!parseOptions(argc, argv, options, error, help) || help)
+    {
+      if (comm.rank() == 0)
+      {
+        std::fprintf(help ? stdout : stderr, "%s%s%s", help ? "" : "slic-bench: error: ", help ? "" : (error + "\n").c_str(), usage());
+      }
+      status = help ? 0 : 2;
+    }
+    else
+    {
+      try
+      {
+        status = run(comm, options);
+      }
+      catch (const FrameError& frameError)
+      {
+        if (comm.rank() == 0)
+        {
+          std::fprintf(stderr, "slic-bench: error: %s\n", frameError.what());
+        }
+        status = 1;
+      }
+    }
+  }
+  MPI_Finalize();
+  return status;
+}
