@@ -108,6 +108,19 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
   {
     return;
   }
+  first_ = begin;
+  if (margin == 0)
+  {
+    // No dilation: the covered columns are the footprint.
+    rows_.resize(end - begin);
+    for (int32_t y = begin; y < end; ++y)
+    {
+      const RowInterval row = coveredColumns(y, width, 0);
+      rows_[y - begin] = row.isEmpty() ? RowInterval{} : row;
+    }
+    trimEmptyRows();
+    return;
+  }
   const int32_t undilatedBegin = std::max(rawBegin, begin - margin);
   const int32_t undilatedEnd = std::min(rawEnd, end + margin);
   undilated_.resize(std::max(0, undilatedEnd - undilatedBegin));
@@ -116,7 +129,6 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
     undilated_[y - undilatedBegin] = coveredColumns(y, width, margin);
   }
 
-  first_ = begin;
   rows_.resize(end - begin);
   for (int32_t y = begin; y < end; ++y)
   {
@@ -140,7 +152,12 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
       out = {};
     }
   }
-  // Trim empty rows at both ends so rows() is tight.
+  trimEmptyRows();
+}
+
+// Keeps rows() tight: no empty rows at either end.
+void Footprint::trimEmptyRows()
+{
   size_t lead = 0;
   while (lead < rows_.size() && rows_[lead].isEmpty())
   {

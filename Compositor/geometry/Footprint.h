@@ -67,6 +67,7 @@ public:
 
 private:
   RowInterval coveredColumns(int32_t y, int width, int margin) const;
+  void trimEmptyRows();
 
   int32_t first_ = 0;
   std::vector<RowInterval> rows_;
