@@ -18,6 +18,7 @@ add_library(slic
   strategy/FrameValidation.cxx
   strategy/ReferenceStrategy.cxx
   strategy/SLICStrategy.cxx
+  strategy/Statistics.cxx
   strategy/Strategy.cxx
 )
 add_library(SLIC::slic ALIAS slic)

@@ -8,7 +8,8 @@ namespace slic
 {
 namespace
 {
-constexpr int ImageTag = 201;
+constexpr int ColorTag = 201;
+constexpr int DepthTag = 202;
 }
 
 void ReferenceStrategy::compositeFrame(
@@ -16,10 +17,13 @@ void ReferenceStrategy::compositeFrame(
 {
   Communicator& comm = communicator();
   const FrameDescription& description = *frame.description;
-  const size_t imageBytes = size_t(local.pixelCount()) * frame.layout.wireBytes();
+  const size_t pixels = size_t(local.pixelCount());
+  const size_t colorBytes = pixels * frame.layout.colorBytes();
+  const size_t depthBytes = frame.layout.hasDepth() ? pixels * sizeof(float) : 0;
+  const size_t imageBytes = colorBytes + depthBytes;
   const int host = description.hostRank;
   const double start = comm.now();
-  RequestSet requests;
+  // Images travel straight from the caller's buffers; the host lays each out as colour then depth.
   if (comm.rank() == host)
   {
     gathered_.resize(imageBytes * size_t(comm.size()));
@@ -27,23 +31,18 @@ void ReferenceStrategy::compositeFrame(
     {
       if (rank != host)
       {
-        comm.postReceive(requests, rank, ImageTag, gathered_.data() + imageBytes * rank, imageBytes);
+        uint8_t* image = gathered_.data() + imageBytes * rank;
+        comm.postReceive(requests_, rank, ColorTag, image, colorBytes);
+        comm.postReceive(requests_, rank, DepthTag, image + colorBytes, depthBytes);
       }
     }
   }
   else
   {
-    // Send the wire image: colour, then depth in z-buffer mode.
-    gathered_.resize(imageBytes);
-    const size_t colorBytes = size_t(local.pixelCount()) * frame.layout.colorBytes();
-    std::memcpy(gathered_.data(), local.color, colorBytes);
-    if (frame.layout.hasDepth())
-    {
-      std::memcpy(gathered_.data() + colorBytes, local.depth, size_t(local.pixelCount()) * sizeof(float));
-    }
-    comm.postSend(requests, host, ImageTag, gathered_.data(), imageBytes);
+    comm.postSend(requests_, host, ColorTag, local.color, colorBytes);
+    comm.postSend(requests_, host, DepthTag, local.depth, depthBytes);
   }
-  comm.waitAll(requests);
+  comm.waitAll(requests_);
   const double exchanged = comm.now();
   statistics.seconds.exchange = exchanged - start;
   if (comm.rank() == host)

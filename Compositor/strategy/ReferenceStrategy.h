@@ -21,6 +21,7 @@ private:
   const uint8_t* imageOf(int rank, const PreparedFrame& frame, const ConstImageView& local) const;
 
   std::vector<uint8_t> gathered_; // every other rank's wire image, in rank order (host only)
+  RequestSet requests_;
 };
 
 } // namespace slic

@@ -79,6 +79,32 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   scheduler_.compute(d.bounds, { d.width, d.height, d.viewProjection, d.marginPixels }, me, me == d.hostRank, *policy_);
 }
 
+SLICStrategy::SpanRole SLICStrategy::roleOf(const Span& span, int32_t me, int32_t host) const
+{
+  SpanRole role;
+  const int32_t* cover = schedule().cover(span);
+  const bool mine = me != host || schedule().covers(span, me);
+  if (mine && span.coverCount == 1)
+  {
+    role.sendTo = me == host ? -1 : host;
+  }
+  else if (mine)
+  {
+    role.sendTo = span.compositor == me ? -1 : span.compositor;
+    role.blends = span.compositor == me;
+  }
+  if (me == host && span.coverCount == 1)
+  {
+    role.hostSource = cover[0];
+  }
+  else if (me == host && span.compositor != host)
+  {
+    role.hostSource = span.compositor;
+    role.hostSourceSendsResult = true;
+  }
+  return role;
+}
+
 void SLICStrategy::sizeMessages(const PreparedFrame& frame)
 {
   const int me = communicator().rank();
@@ -92,31 +118,23 @@ void SLICStrategy::sizeMessages(const PreparedFrame& frame)
   for (const Span& span : schedule().spans)
   {
     const size_t bytes = size_t(span.length()) * pixelBytes;
-    const int32_t* cover = schedule().cover(span);
-    const bool mine = me != host || schedule().covers(span, me);
-    if (mine && span.coverCount == 1 && me != host)
+    const SpanRole role = roleOf(span, me, host);
+    if (role.sendTo >= 0)
     {
-      pieceSendBytes_[host] += bytes;
+      pieceSendBytes_[role.sendTo] += bytes;
     }
-    else if (mine && span.coverCount >= 2 && span.compositor != me)
+    if (role.blends)
     {
-      pieceSendBytes_[span.compositor] += bytes;
-    }
-    else if (mine && span.coverCount >= 2)
-    {
+      const int32_t* cover = schedule().cover(span);
       for (uint32_t i = 0; i < span.coverCount; ++i)
       {
         pieceReceiveBytes_[cover[i]] += cover[i] == me ? 0 : bytes;
       }
       resultSendBytes_ += me == host ? 0 : bytes;
     }
-    if (me == host && span.coverCount == 1 && cover[0] != host)
+    if (role.hostSource >= 0 && role.hostSource != host)
     {
-      pieceReceiveBytes_[cover[0]] += bytes;
-    }
-    if (me == host && span.coverCount >= 2 && span.compositor != host)
-    {
-      resultReceiveBytes_[span.compositor] += bytes;
+      (role.hostSourceSendsResult ? resultReceiveBytes_ : pieceReceiveBytes_)[role.hostSource] += bytes;
     }
   }
   exclusivePrefixSum(pieceSendBytes_, pieceSendOffset_);
@@ -166,10 +184,10 @@ void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView&
   const int me = communicator().rank();
   const int host = frame.description->hostRank;
   const size_t pixelBytes = frame.layout.wireBytes();
-  std::vector<size_t>& sendCursor = pieceSendOffset_;
-  std::vector<size_t>& receiveCursor = pieceReceiveOffset_;
-  std::vector<size_t>& resultReceiveCursor = resultReceiveOffset_;
-  size_t resultCursor = 0;
+  sendCursor_ = pieceSendOffset_;
+  receiveCursor_ = pieceReceiveOffset_;
+  resultReceiveCursor_ = resultReceiveOffset_;
+  resultSendCursor_ = 0;
   pieces_.clear();
   blendJobs_.clear();
   assemblyJobs_.clear();
@@ -177,38 +195,32 @@ void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView&
   {
     const Span& span = schedule().spans[index];
     const size_t bytes = size_t(span.length()) * pixelBytes;
-    const int32_t* cover = schedule().cover(span);
-    const bool mine = me != host || schedule().covers(span, me);
-    const int32_t destination = span.coverCount == 1 ? host : span.compositor;
-    if (mine && destination != me)
+    const SpanRole role = roleOf(span, me, host);
+    if (role.sendTo >= 0)
     {
-      packSegment(local, frame.layout, span.y, span.x0, span.x1, pieceSendBuffer_.data() + sendCursor[destination]);
-      sendCursor[destination] += bytes;
+      packSegment(local, frame.layout, span.y, span.x0, span.x1, pieceSendBuffer_.data() + sendCursor_[role.sendTo]);
+      sendCursor_[role.sendTo] += bytes;
     }
-    else if (mine && span.coverCount >= 2)
+    if (role.blends)
     {
-      addBlendJob(index, frame, local, result, receiveCursor, resultCursor);
+      addBlendJob(index, frame, local, result);
     }
-    if (me == host && span.coverCount == 1)
+    if (role.hostSource == host)
     {
-      const bool own = cover[0] == host;
-      assemblyJobs_.push_back({ index, own ? nullptr : pieceReceiveBuffer_.data() + receiveCursor[cover[0]] });
-      receiveCursor[cover[0]] += own ? 0 : bytes;
+      assemblyJobs_.push_back({ index, nullptr });
     }
-    else if (me == host && span.compositor != host)
+    else if (role.hostSource >= 0)
     {
-      assemblyJobs_.push_back({ index, resultReceiveBuffer_.data() + resultReceiveCursor[span.compositor] });
-      resultReceiveCursor[span.compositor] += bytes;
+      std::vector<size_t>& cursor = role.hostSourceSendsResult ? resultReceiveCursor_ : receiveCursor_;
+      const uint8_t* buffer = role.hostSourceSendsResult ? resultReceiveBuffer_.data() : pieceReceiveBuffer_.data();
+      assemblyJobs_.push_back({ index, buffer + cursor[role.hostSource] });
+      cursor[role.hostSource] += bytes;
     }
   }
-  // The cursors advanced through the offsets: restore them for postSends and the next frame.
-  exclusivePrefixSum(pieceSendBytes_, pieceSendOffset_);
-  exclusivePrefixSum(pieceReceiveBytes_, pieceReceiveOffset_);
-  exclusivePrefixSum(resultReceiveBytes_, resultReceiveOffset_);
 }
 
-void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local,
-  const ImageView& result, std::vector<size_t>& receiveCursor, size_t& resultCursor)
+void SLICStrategy::addBlendJob(
+  uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
 {
   const Span& span = schedule().spans[spanIndex];
   const int me = communicator().rank();
@@ -228,9 +240,9 @@ void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, c
       pieces_.push_back({ local.colorAt(span.x0, span.y), depth ? local.depthAt(span.x0, span.y) : nullptr });
       continue;
     }
-    const uint8_t* wire = pieceReceiveBuffer_.data() + receiveCursor[rank];
+    const uint8_t* wire = pieceReceiveBuffer_.data() + receiveCursor_[rank];
     pieces_.push_back({ wire, depth ? reinterpret_cast<const float*>(wire + colorBytes) : nullptr });
-    receiveCursor[rank] += bytes;
+    receiveCursor_[rank] += bytes;
   }
   if (me == frame.description->hostRank)
   {
@@ -239,9 +251,9 @@ void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, c
   }
   else
   {
-    job.color = resultSendBuffer_.data() + resultCursor;
+    job.color = resultSendBuffer_.data() + resultSendCursor_;
     job.depth = depth ? reinterpret_cast<float*>(job.color + colorBytes) : nullptr;
-    resultCursor += bytes;
+    resultSendCursor_ += bytes;
   }
   blendJobs_.push_back(job);
 }

@@ -50,11 +50,21 @@ private:
     const uint8_t* wire;
   };
 
+  // What this rank does with one span. sizeMessages and planAndPack both read it, so the bytes
+  // sized and the bytes packed cannot disagree.
+  struct SpanRole
+  {
+    int32_t sendTo = -1;     // send this rank's piece there: the compositor, or the host when k = 1
+    bool blends = false;     // this rank composites the span
+    int32_t hostSource = -1; // host only: whose bytes fill the span in the final image
+    bool hostSourceSendsResult = false; // ... a blended result rather than its own piece
+  };
+  SpanRole roleOf(const Span& span, int32_t me, int32_t host) const;
+
   void computeSchedule(const PreparedFrame& frame);
   void sizeMessages(const PreparedFrame& frame);
   void planAndPack(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
-  void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local,
-    const ImageView& result, std::vector<size_t>& receiveCursor, size_t& resultCursor);
+  void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
   void postReceives();
   void postSends();
   void blendSpans(const PreparedFrame& frame, Statistics& statistics);
@@ -69,6 +79,9 @@ private:
   std::vector<size_t> resultReceiveBytes_, resultReceiveOffset_;
   size_t resultSendBytes_ = 0;
   std::vector<uint8_t> pieceSendBuffer_, pieceReceiveBuffer_, resultSendBuffer_, resultReceiveBuffer_;
+  // Where planAndPack writes or reads next, per peer.
+  std::vector<size_t> sendCursor_, receiveCursor_, resultReceiveCursor_;
+  size_t resultSendCursor_ = 0;
 
   std::vector<Piece> pieces_;
   std::vector<BlendJob> blendJobs_;

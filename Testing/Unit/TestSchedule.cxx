@@ -292,7 +292,6 @@ TEST(Schedule, LargeAndDegenerateViewports)
       }
       // The camera was drawn for a 1x1 viewport; redraw it for this aspect ratio.
       std::vector<Box> nonEmpty;
-      Box domain = c.boxes.front();
       for (const Box& box : c.boxes)
       {
         if (!box.isEmpty())
@@ -304,7 +303,7 @@ TEST(Schedule, LargeAndDegenerateViewports)
       {
         continue;
       }
-      domain = nonEmpty.front();
+      Box domain = nonEmpty.front();
       for (const Box& box : nonEmpty)
       {
         domain.min = domain.min.cwiseMin(box.min);
