@@ -11,11 +11,17 @@ add_library(slic
   schedule/FrameScheduler.cxx
   schedule/Schedule.cxx
   schedule/VisibilityOrder.cxx
+  image/ActivePixels.cxx
   image/Image.cxx
   image/SpanPacking.cxx
+  blend/Accumulate.cxx
   blend/Blend.cxx
   transport/Communicator.cxx
+  strategy/BinarySwapStrategy.cxx
+  strategy/DirectSendStrategy.cxx
   strategy/FrameValidation.cxx
+  strategy/PartitionExchange.cxx
+  strategy/RadixKStrategy.cxx
   strategy/ReferenceStrategy.cxx
   strategy/SLICStrategy.cxx
   strategy/Statistics.cxx

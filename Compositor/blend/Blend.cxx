@@ -52,7 +52,9 @@ void keepNearest(PixelFormat format, uint8_t* color, float* depth, const uint8_t
   const size_t pixelBytes = colorBytesPerPixel(format);
   for (size_t i = 0; i < count; ++i)
   {
-    if (otherDepth[i] < depth[i])
+    const bool nearer = otherDepth[i] < depth[i] ||
+      (otherDepth[i] == depth[i] && std::memcmp(otherColor + i * pixelBytes, color + i * pixelBytes, pixelBytes) < 0);
+    if (nearer)
     {
       depth[i] = otherDepth[i];
       std::memcpy(color + i * pixelBytes, otherColor + i * pixelBytes, pixelBytes);

@@ -1,52 +1,58 @@
 #include "image/SpanPacking.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace slic
 {
 
-uint8_t* packSegment(const ConstImageView& image, const PixelLayout& layout, int32_t y, int32_t x0, int32_t x1,
-  uint8_t* out)
+uint8_t* packRange(const ConstImageView& image, const PixelLayout& layout, PixelRange range, uint8_t* out)
 {
-  const size_t count = size_t(x1 - x0);
+  const size_t count = size_t(range.count());
   const size_t colorBytes = count * layout.colorBytes();
-  std::memcpy(out, image.colorAt(x0, y), colorBytes);
+  std::memcpy(out, image.color + size_t(range.begin) * layout.colorBytes(), colorBytes);
   out += colorBytes;
   if (layout.hasDepth())
   {
-    std::memcpy(out, image.depthAt(x0, y), count * sizeof(float));
+    std::memcpy(out, image.depth + range.begin, count * sizeof(float));
     out += count * sizeof(float);
   }
   return out;
 }
 
-const uint8_t* unpackSegment(const uint8_t* in, const PixelLayout& layout, int32_t y, int32_t x0, int32_t x1,
-  const ImageView& image)
+const uint8_t* unpackRange(const uint8_t* in, const PixelLayout& layout, PixelRange range, const ImageView& image)
 {
-  const size_t count = size_t(x1 - x0);
+  const size_t count = size_t(range.count());
   const size_t colorBytes = count * layout.colorBytes();
-  std::memcpy(image.colorAt(x0, y), in, colorBytes);
+  std::memcpy(image.color + size_t(range.begin) * layout.colorBytes(), in, colorBytes);
   in += colorBytes;
   if (layout.hasDepth())
   {
-    std::memcpy(image.depthAt(x0, y), in, count * sizeof(float));
+    std::memcpy(image.depth + range.begin, in, count * sizeof(float));
     in += count * sizeof(float);
   }
   return in;
 }
 
-} // namespace slic
-
-namespace slic
+void copyRange(const ConstImageView& from, const PixelLayout& layout, PixelRange range, const ImageView& to)
 {
-void copySegment(const ConstImageView& from, const PixelLayout& layout, int32_t y, int32_t x0, int32_t x1,
-  const ImageView& to)
-{
-  const size_t count = size_t(x1 - x0);
-  std::memcpy(to.colorAt(x0, y), from.colorAt(x0, y), count * layout.colorBytes());
+  const size_t count = size_t(range.count());
+  const size_t offset = size_t(range.begin) * layout.colorBytes();
+  std::memcpy(to.color + offset, from.color + offset, count * layout.colorBytes());
   if (layout.hasDepth())
   {
-    std::memcpy(to.depthAt(x0, y), from.depthAt(x0, y), count * sizeof(float));
+    std::memcpy(to.depth + range.begin, from.depth + range.begin, count * sizeof(float));
   }
 }
+
+void clearRange(const ImageView& image, const PixelLayout& layout, PixelRange range)
+{
+  const size_t count = size_t(range.count());
+  std::memset(image.color + size_t(range.begin) * layout.colorBytes(), 0, count * layout.colorBytes());
+  if (layout.hasDepth())
+  {
+    std::fill(image.depth + range.begin, image.depth + range.end, 1.0f);
+  }
+}
+
 } // namespace slic

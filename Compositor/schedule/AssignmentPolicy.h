@@ -23,4 +23,20 @@ public:
   int32_t assign(const Span& span, const int32_t* cover) const override;
 };
 
+// Host-aware: the host composites an overlap span it covers exactly when that lowers the total
+// bytes without raising its own ingress. With the host among k covers, blending there costs k - 1
+// pieces into the host; elsewhere, k - 1 pieces plus one result, of which one result enters the
+// host. So the host takes every k = 2 span it covers (one piece in either way, one span less in
+// total), and no span of k >= 3, which goes to the paper's rule over the other covers. Spans the
+// host does not cover follow the paper's rule.
+class HostAwareAssignment final : public AssignmentPolicy
+{
+public:
+  explicit HostAwareAssignment(int32_t host) : host_(host) {}
+  int32_t assign(const Span& span, const int32_t* cover) const override;
+
+private:
+  int32_t host_;
+};
+
 } // namespace slic

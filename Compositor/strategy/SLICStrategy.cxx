@@ -1,11 +1,10 @@
 #include "strategy/SLICStrategy.h"
 
-#include "blend/Blend.h"
-#include "image/SpanPacking.h"
+#include "blend/Accumulate.h"
 
 #include <algorithm>
-#include <cstring>
 #include <numeric>
+#include <stdexcept>
 
 namespace slic
 {
@@ -24,11 +23,20 @@ size_t total(const std::vector<size_t>& counts)
 {
   return std::accumulate(counts.begin(), counts.end(), size_t{ 0 });
 }
+
+const uint8_t* checked(const uint8_t* end)
+{
+  if (!end)
+  {
+    throw std::runtime_error("SLIC: a received message does not hold the spans its schedule says");
+  }
+  return end;
+}
 } // namespace
 
-SLICStrategy::SLICStrategy(Communicator& communicator, const StrategyOptions& /*options*/)
+SLICStrategy::SLICStrategy(Communicator& communicator, const StrategyOptions& options)
   : Strategy(communicator)
-  , policy_(std::make_unique<PaperAssignment>())
+  , options_(options)
 {
 }
 
@@ -46,26 +54,25 @@ void SLICStrategy::compositeFrame(
   sizeMessages(frame);
   postReceives();
   planAndPack(frame, local, result);
-  postSends();
+  postPieces();
   if (isHost)
   {
     clearToBackground(result, frame.description->mode);
   }
   comm.waitAll(pieceReceives_);
+  locate(pieceSlots_, pieceReceiveBuffer_, pieceReceiveOffset_, pieceReceived_);
   const double exchanged = comm.now();
   statistics.seconds.exchange = exchanged - scheduled;
 
-  blendSpans(frame, statistics);
-  if (resultSendBytes_ > 0)
-  {
-    comm.postSend(sends_, frame.description->hostRank, ResultTag, resultSendBuffer_.data(), resultSendBytes_);
-  }
+  blendSpans(frame, local, statistics);
+  postResult(frame);
   const double blended = comm.now();
   statistics.seconds.blend = blended - exchanged;
 
   comm.waitAll(resultReceives_);
   if (isHost)
   {
+    locate(resultSlots_, resultReceiveBuffer_, resultReceiveOffset_, resultReceived_);
     assemble(frame, local, result);
   }
   comm.waitAll(sends_);
@@ -76,7 +83,13 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
 {
   const FrameDescription& d = *frame.description;
   const int me = communicator().rank();
-  scheduler_.compute(d.bounds, { d.width, d.height, d.viewProjection, d.marginPixels }, me, me == d.hostRank, *policy_);
+  const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
+  const PaperAssignment paper;
+  const HostAwareAssignment hostAware(d.hostRank);
+  const AssignmentPolicy& policy =
+    options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
+  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy);
+  codec_ = RangeCodec(frame.layout, options_.activePixels);
 }
 
 SLICStrategy::SpanRole SLICStrategy::roleOf(const Span& span, int32_t me, int32_t host) const
@@ -110,40 +123,44 @@ void SLICStrategy::sizeMessages(const PreparedFrame& frame)
   const int me = communicator().rank();
   const int host = frame.description->hostRank;
   const size_t ranks = size_t(communicator().size());
-  const size_t pixelBytes = frame.layout.wireBytes();
-  pieceSendBytes_.assign(ranks, 0);
-  pieceReceiveBytes_.assign(ranks, 0);
-  resultReceiveBytes_.assign(ranks, 0);
-  resultSendBytes_ = 0;
+  pieceSendCapacity_.assign(ranks, 0);
+  pieceReceiveCapacity_.assign(ranks, 0);
+  resultReceiveCapacity_.assign(ranks, 0);
+  resultSendCapacity_ = 0;
+  resultBlendBytes_ = 0;
   for (const Span& span : schedule().spans)
   {
-    const size_t bytes = size_t(span.length()) * pixelBytes;
+    const size_t bytes = codec_.capacity(span.length());
     const SpanRole role = roleOf(span, me, host);
     if (role.sendTo >= 0)
     {
-      pieceSendBytes_[role.sendTo] += bytes;
+      pieceSendCapacity_[role.sendTo] += bytes;
     }
     if (role.blends)
     {
       const int32_t* cover = schedule().cover(span);
       for (uint32_t i = 0; i < span.coverCount; ++i)
       {
-        pieceReceiveBytes_[cover[i]] += cover[i] == me ? 0 : bytes;
+        pieceReceiveCapacity_[cover[i]] += cover[i] == me ? 0 : bytes;
       }
-      resultSendBytes_ += me == host ? 0 : bytes;
+      resultSendCapacity_ += me == host ? 0 : bytes;
+      resultBlendBytes_ += me == host ? 0 : size_t(span.length()) * frame.layout.wireBytes();
     }
     if (role.hostSource >= 0 && role.hostSource != host)
     {
-      (role.hostSourceSendsResult ? resultReceiveBytes_ : pieceReceiveBytes_)[role.hostSource] += bytes;
+      (role.hostSourceSendsResult ? resultReceiveCapacity_ : pieceReceiveCapacity_)[role.hostSource] += bytes;
     }
   }
-  exclusivePrefixSum(pieceSendBytes_, pieceSendOffset_);
-  exclusivePrefixSum(pieceReceiveBytes_, pieceReceiveOffset_);
-  exclusivePrefixSum(resultReceiveBytes_, resultReceiveOffset_);
-  pieceSendBuffer_.resize(total(pieceSendBytes_));
-  pieceReceiveBuffer_.resize(total(pieceReceiveBytes_));
-  resultReceiveBuffer_.resize(total(resultReceiveBytes_));
-  resultSendBuffer_.resize(resultSendBytes_);
+  exclusivePrefixSum(pieceSendCapacity_, pieceSendOffset_);
+  exclusivePrefixSum(pieceReceiveCapacity_, pieceReceiveOffset_);
+  exclusivePrefixSum(resultReceiveCapacity_, resultReceiveOffset_);
+  pieceSendBuffer_.resize(total(pieceSendCapacity_));
+  pieceReceiveBuffer_.resize(total(pieceReceiveCapacity_));
+  resultReceiveBuffer_.resize(total(resultReceiveCapacity_));
+  resultSendBuffer_.resize(resultSendCapacity_);
+  blendScratch_.resize(codec_.activePixels() ? resultBlendBytes_ : 0);
+  pieceReceived_.assign(ranks, 0);
+  resultReceived_.assign(ranks, 0);
 }
 
 void SLICStrategy::postReceives()
@@ -151,28 +168,29 @@ void SLICStrategy::postReceives()
   Communicator& comm = communicator();
   for (int rank = 0; rank < comm.size(); ++rank)
   {
-    if (pieceReceiveBytes_[rank] > 0)
+    if (pieceReceiveCapacity_[rank] > 0)
     {
-      comm.postReceive(pieceReceives_, rank, PieceTag, pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank],
-        pieceReceiveBytes_[rank]);
+      comm.postReceiveUpTo(pieceReceives_, rank, PieceTag, pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank],
+        pieceReceiveCapacity_[rank], &pieceReceived_[rank]);
     }
-    if (resultReceiveBytes_[rank] > 0)
+    if (resultReceiveCapacity_[rank] > 0)
     {
-      comm.postReceive(resultReceives_, rank, ResultTag,
-        resultReceiveBuffer_.data() + resultReceiveOffset_[rank], resultReceiveBytes_[rank]);
+      comm.postReceiveUpTo(resultReceives_, rank, ResultTag,
+        resultReceiveBuffer_.data() + resultReceiveOffset_[rank], resultReceiveCapacity_[rank],
+        &resultReceived_[rank]);
     }
   }
 }
 
-void SLICStrategy::postSends()
+void SLICStrategy::postPieces()
 {
   Communicator& comm = communicator();
   for (int rank = 0; rank < comm.size(); ++rank)
   {
-    if (pieceSendBytes_[rank] > 0)
+    if (pieceSendCapacity_[rank] > 0)
     {
-      comm.postSend(
-        sends_, rank, PieceTag, pieceSendBuffer_.data() + pieceSendOffset_[rank], pieceSendBytes_[rank]);
+      comm.postSendUpTo(sends_, rank, PieceTag, pieceSendBuffer_.data() + pieceSendOffset_[rank],
+        sendCursor_[rank] - pieceSendOffset_[rank], pieceSendCapacity_[rank]);
     }
   }
 }
@@ -183,122 +201,162 @@ void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView&
 {
   const int me = communicator().rank();
   const int host = frame.description->hostRank;
-  const size_t pixelBytes = frame.layout.wireBytes();
+  const size_t ranks = size_t(communicator().size());
   sendCursor_ = pieceSendOffset_;
-  receiveCursor_ = pieceReceiveOffset_;
-  resultReceiveCursor_ = resultReceiveOffset_;
-  resultSendCursor_ = 0;
+  resultCursor_ = 0;
+  pieceSlots_.resize(ranks);
+  resultSlots_.resize(ranks);
+  for (size_t rank = 0; rank < ranks; ++rank)
+  {
+    pieceSlots_[rank].clear();
+    resultSlots_[rank].clear();
+  }
+  slices_.clear();
   pieces_.clear();
   blendJobs_.clear();
   assemblyJobs_.clear();
   for (uint32_t index = 0; index < schedule().spans.size(); ++index)
   {
     const Span& span = schedule().spans[index];
-    const size_t bytes = size_t(span.length()) * pixelBytes;
     const SpanRole role = roleOf(span, me, host);
     if (role.sendTo >= 0)
     {
-      packSegment(local, frame.layout, span.y, span.x0, span.x1, pieceSendBuffer_.data() + sendCursor_[role.sendTo]);
-      sendCursor_[role.sendTo] += bytes;
+      uint8_t* out = pieceSendBuffer_.data() + sendCursor_[role.sendTo];
+      sendCursor_[role.sendTo] = size_t(codec_.pack(local, rowSegment(local, span.y, span.x0, span.x1), out) -
+        pieceSendBuffer_.data());
     }
     if (role.blends)
     {
-      addBlendJob(index, frame, local, result);
+      addBlendJob(index, frame, result);
     }
     if (role.hostSource == host)
     {
-      assemblyJobs_.push_back({ index, nullptr });
+      assemblyJobs_.push_back({ index, LocalImage });
     }
     else if (role.hostSource >= 0)
     {
-      std::vector<size_t>& cursor = role.hostSourceSendsResult ? resultReceiveCursor_ : receiveCursor_;
-      const uint8_t* buffer = role.hostSourceSendsResult ? resultReceiveBuffer_.data() : pieceReceiveBuffer_.data();
-      assemblyJobs_.push_back({ index, buffer + cursor[role.hostSource] });
-      cursor[role.hostSource] += bytes;
+      auto& slots = role.hostSourceSendsResult ? resultSlots_ : pieceSlots_;
+      assemblyJobs_.push_back({ index, expectSlice(slots[role.hostSource], span) });
     }
   }
 }
 
-void SLICStrategy::addBlendJob(
-  uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
+uint32_t SLICStrategy::expectSlice(std::vector<Slot>& slots, const Span& span)
+{
+  const uint32_t slice = uint32_t(slices_.size());
+  slices_.emplace_back();
+  slots.push_back({ slice, uint32_t(span.length()) });
+  return slice;
+}
+
+void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ImageView& result)
 {
   const Span& span = schedule().spans[spanIndex];
   const int me = communicator().rank();
-  const size_t colorBytes = size_t(span.length()) * frame.layout.colorBytes();
-  const size_t bytes = size_t(span.length()) * frame.layout.wireBytes();
-  const bool depth = frame.layout.hasDepth();
   const int32_t* cover = schedule().cover(span);
   orderedCover_.assign(cover, cover + span.coverCount);
   std::sort(orderedCover_.begin(), orderedCover_.end(),
     [&](int32_t a, int32_t b) { return frame.orderPosition[a] < frame.orderPosition[b]; });
 
-  BlendJob job{ spanIndex, uint32_t(pieces_.size()), nullptr, nullptr };
+  BlendJob job{ spanIndex, uint32_t(pieces_.size()), nullptr, nullptr, me != frame.description->hostRank };
   for (int32_t rank : orderedCover_)
   {
-    if (rank == me)
-    {
-      pieces_.push_back({ local.colorAt(span.x0, span.y), depth ? local.depthAt(span.x0, span.y) : nullptr });
-      continue;
-    }
-    const uint8_t* wire = pieceReceiveBuffer_.data() + receiveCursor_[rank];
-    pieces_.push_back({ wire, depth ? reinterpret_cast<const float*>(wire + colorBytes) : nullptr });
-    receiveCursor_[rank] += bytes;
+    pieces_.push_back(rank == me ? LocalImage : expectSlice(pieceSlots_[rank], span));
   }
-  if (me == frame.description->hostRank)
+  const bool depth = frame.layout.hasDepth();
+  if (job.sendsResult)
+  {
+    // Dense results go out as they are; encoded ones are blended aside and encoded after.
+    uint8_t* base = codec_.activePixels() ? blendScratch_.data() : resultSendBuffer_.data();
+    job.color = base + resultCursor_;
+    job.depth = depth ? reinterpret_cast<float*>(job.color + size_t(span.length()) * frame.layout.colorBytes()) : nullptr;
+    resultCursor_ += size_t(span.length()) * frame.layout.wireBytes();
+  }
+  else
   {
     job.color = result.colorAt(span.x0, span.y);
     job.depth = depth ? result.depthAt(span.x0, span.y) : nullptr;
   }
-  else
-  {
-    job.color = resultSendBuffer_.data() + resultSendCursor_;
-    job.depth = depth ? reinterpret_cast<float*>(job.color + colorBytes) : nullptr;
-    resultSendCursor_ += bytes;
-  }
   blendJobs_.push_back(job);
 }
 
-void SLICStrategy::blendSpans(const PreparedFrame& frame, Statistics& statistics)
+void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std::vector<uint8_t>& buffer,
+  const std::vector<size_t>& offsets, const std::vector<size_t>& received)
+{
+  const auto skip = [](size_t, size_t, const uint8_t*, const float*) {};
+  for (size_t peer = 0; peer < slots.size(); ++peer)
+  {
+    const uint8_t* cursor = buffer.data() + (offsets.empty() ? 0 : offsets[peer]);
+    const uint8_t* end = cursor + received[peer];
+    for (const Slot& slot : slots[peer])
+    {
+      const uint8_t* next = checked(codec_.forEachRun(cursor, end, slot.pixels, skip));
+      slices_[slot.slice] = { cursor, next };
+      cursor = next;
+    }
+  }
+}
+
+void SLICStrategy::blendSpans(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics)
 {
   const PixelLayout& layout = frame.layout;
   for (const BlendJob& job : blendJobs_)
   {
     const Span& span = schedule().spans[job.span];
     const size_t count = size_t(span.length());
-    const Piece* piece = pieces_.data() + job.firstPiece;
-    std::memcpy(job.color, piece[0].color, count * layout.colorBytes());
-    if (layout.hasDepth())
+    for (uint32_t i = 0; i < span.coverCount; ++i)
     {
-      std::memcpy(job.depth, piece[0].depth, count * sizeof(float));
-    }
-    for (uint32_t i = 1; i < span.coverCount; ++i)
-    {
-      if (layout.hasDepth())
+      const uint32_t piece = pieces_[job.firstPiece + i];
+      if (piece == LocalImage)
       {
-        keepNearest(layout.format, job.color, job.depth, piece[i].color, piece[i].depth, count);
+        statistics.blendedPixels += accumulateBehind(layout, job.color, job.depth, local.colorAt(span.x0, span.y),
+          layout.hasDepth() ? local.depthAt(span.x0, span.y) : nullptr, count, i == 0);
+        continue;
       }
-      else
-      {
-        blendOver(layout.format, job.color, piece[i].color, job.color, count);
-      }
+      const WireSlice& slice = slices_[piece];
+      checked(accumulatePacked(
+        codec_, slice.begin, slice.end, count, job.color, job.depth, i == 0, &statistics.blendedPixels));
     }
-    statistics.blendedPixels += count * (span.coverCount - 1);
   }
+}
+
+void SLICStrategy::postResult(const PreparedFrame& frame)
+{
+  if (resultSendCapacity_ == 0)
+  {
+    return;
+  }
+  size_t bytes = resultBlendBytes_;
+  if (codec_.activePixels())
+  {
+    uint8_t* out = resultSendBuffer_.data();
+    for (const BlendJob& job : blendJobs_)
+    {
+      if (job.sendsResult)
+      {
+        out = encodeActivePixels(job.color, job.depth, size_t(schedule().spans[job.span].length()), frame.layout, out);
+      }
+    }
+    bytes = size_t(out - resultSendBuffer_.data());
+  }
+  communicator().postSendUpTo(
+    sends_, frame.description->hostRank, ResultTag, resultSendBuffer_.data(), bytes, resultSendCapacity_);
 }
 
 void SLICStrategy::assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
 {
+  const bool depth = frame.layout.hasDepth();
   for (const AssemblyJob& job : assemblyJobs_)
   {
     const Span& span = schedule().spans[job.span];
-    if (job.wire)
-    {
-      unpackSegment(job.wire, frame.layout, span.y, span.x0, span.x1, result);
-    }
-    else
+    if (job.source == LocalImage)
     {
       copySegment(local, frame.layout, span.y, span.x0, span.x1, result);
+      continue;
     }
+    const WireSlice& slice = slices_[job.source];
+    checked(accumulatePacked(codec_, slice.begin, slice.end, size_t(span.length()), result.colorAt(span.x0, span.y),
+      depth ? result.depthAt(span.x0, span.y) : nullptr, true));
   }
 }
 

@@ -5,12 +5,14 @@
 // computes the same schedule. Background is never sent; a span one rank covers goes straight to
 // the host; an overlap span is blended by one rank of its cover set, which sends the result on.
 // Two messages at most per pair of ranks per frame: pieces (and no-overlap spans), then results.
+// With active-pixel encoding, the background inside spans stays home too.
 #include "geometry/Footprint.h"
+#include "image/RangeCodec.h"
 #include "schedule/AssignmentPolicy.h"
 #include "schedule/FrameScheduler.h"
 #include "strategy/Strategy.h"
 
-#include <memory>
+#include <limits>
 
 namespace slic
 {
@@ -30,10 +32,18 @@ protected:
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
 
 private:
-  struct Piece
+  // Pieces and assembly sources name a slice of a receive buffer, or this rank's own image.
+  static constexpr uint32_t LocalImage = std::numeric_limits<uint32_t>::max();
+  struct WireSlice
   {
-    const uint8_t* color;
-    const float* depth;
+    const uint8_t* begin = nullptr;
+    const uint8_t* end = nullptr;
+  };
+  // A slice still to be found in a peer's message: which one, and how many pixels it packs.
+  struct Slot
+  {
+    uint32_t slice;
+    uint32_t pixels;
   };
   // An overlap span this rank blends: its pieces in visibility order, and where the result goes.
   struct BlendJob
@@ -42,12 +52,13 @@ private:
     uint32_t firstPiece;
     uint8_t* color;
     float* depth;
+    bool sendsResult;
   };
-  // A span the host writes into the final image from a wire buffer (null: from its own image).
+  // A span the host writes into the final image.
   struct AssemblyJob
   {
     uint32_t span;
-    const uint8_t* wire;
+    uint32_t source; // a slice, or LocalImage
   };
 
   // What this rank does with one span. sizeMessages and planAndPack both read it, so the bytes
@@ -63,27 +74,36 @@ private:
 
   void computeSchedule(const PreparedFrame& frame);
   void sizeMessages(const PreparedFrame& frame);
-  void planAndPack(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
-  void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
   void postReceives();
-  void postSends();
-  void blendSpans(const PreparedFrame& frame, Statistics& statistics);
+  void planAndPack(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
+  uint32_t expectSlice(std::vector<Slot>& slots, const Span& span);
+  void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ImageView& result);
+  void postPieces();
+  void locate(const std::vector<std::vector<Slot>>& slots, const std::vector<uint8_t>& buffer,
+    const std::vector<size_t>& offsets, const std::vector<size_t>& received);
+  void blendSpans(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics);
+  void postResult(const PreparedFrame& frame);
   void assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
 
-  std::unique_ptr<AssignmentPolicy> policy_;
+  StrategyOptions options_;
   FrameScheduler scheduler_;
+  RangeCodec codec_;
 
-  // Per peer byte counts and offsets into the matching buffer; reused across frames.
-  std::vector<size_t> pieceSendBytes_, pieceSendOffset_;
-  std::vector<size_t> pieceReceiveBytes_, pieceReceiveOffset_;
-  std::vector<size_t> resultReceiveBytes_, resultReceiveOffset_;
-  size_t resultSendBytes_ = 0;
+  // Per peer: capacities, offsets into the matching buffer, and the bytes that travelled.
+  std::vector<size_t> pieceSendCapacity_, pieceSendOffset_;
+  std::vector<size_t> pieceReceiveCapacity_, pieceReceiveOffset_, pieceReceived_;
+  std::vector<size_t> resultReceiveCapacity_, resultReceiveOffset_, resultReceived_;
+  size_t resultSendCapacity_ = 0;
+  size_t resultBlendBytes_ = 0; // the blended results, dense
   std::vector<uint8_t> pieceSendBuffer_, pieceReceiveBuffer_, resultSendBuffer_, resultReceiveBuffer_;
-  // Where planAndPack writes or reads next, per peer.
-  std::vector<size_t> sendCursor_, receiveCursor_, resultReceiveCursor_;
-  size_t resultSendCursor_ = 0;
+  std::vector<uint8_t> blendScratch_; // active-pixel mode: results before they are encoded
+  std::vector<size_t> sendCursor_;    // where planAndPack writes next, per peer
+  size_t resultCursor_ = 0;
 
-  std::vector<Piece> pieces_;
+  // Per peer, the slices its messages hold, in the order it packs them.
+  std::vector<std::vector<Slot>> pieceSlots_, resultSlots_;
+  std::vector<WireSlice> slices_;
+  std::vector<uint32_t> pieces_; // blend jobs' contributors: a slice, or LocalImage
   std::vector<BlendJob> blendJobs_;
   std::vector<AssemblyJob> assemblyJobs_;
   std::vector<int32_t> orderedCover_; // scratch

@@ -1,5 +1,8 @@
 #include "strategy/Strategy.h"
 
+#include "strategy/BinarySwapStrategy.h"
+#include "strategy/DirectSendStrategy.h"
+#include "strategy/RadixKStrategy.h"
 #include "strategy/ReferenceStrategy.h"
 #include "strategy/SLICStrategy.h"
 
@@ -29,6 +32,18 @@ std::unique_ptr<Strategy> createStrategy(const std::string& name, Communicator& 
   {
     return std::make_unique<SLICStrategy>(communicator, options);
   }
+  if (name == "direct-send")
+  {
+    return std::make_unique<DirectSendStrategy>(communicator, options);
+  }
+  if (name == "binary-swap")
+  {
+    return std::make_unique<BinarySwapStrategy>(communicator, options);
+  }
+  if (name == "radix-k")
+  {
+    return std::make_unique<RadixKStrategy>(communicator, options);
+  }
   if (name == "reference")
   {
     return std::make_unique<ReferenceStrategy>(communicator);
@@ -38,7 +53,7 @@ std::unique_ptr<Strategy> createStrategy(const std::string& name, Communicator& 
 
 std::vector<std::string> strategyNames()
 {
-  return { "slic", "reference" };
+  return { "slic", "direct-send", "binary-swap", "radix-k", "reference" };
 }
 
 void clearToBackground(const ImageView& result, CompositeMode mode)

@@ -15,12 +15,14 @@ namespace slic
 enum class AssignmentRule
 {
   Paper,     // cover[((x0 + y) * P) mod k]
-  HostAware, // (later) the host keeps overlap spans when that saves bytes without costing ingress
+  HostAware, // the host keeps overlap spans when that saves bytes without costing ingress
 };
 
 struct StrategyOptions
 {
-  AssignmentRule assignment = AssignmentRule::Paper;
+  AssignmentRule assignment = AssignmentRule::Paper; // slic
+  bool activePixels = false; // send only non-background pixels (run-length encoded)
+  int radixK = 8;            // radix-k's largest round; at least 2
 };
 
 class Strategy
@@ -51,7 +53,8 @@ private:
   Statistics statistics_;
 };
 
-// The strategies by name: "slic", "reference". Returns null for an unknown name.
+// The strategies by name: "slic", "direct-send", "binary-swap", "radix-k", "reference". Returns
+// null for an unknown name; throws std::invalid_argument for options it cannot honour.
 std::unique_ptr<Strategy> createStrategy(
   const std::string& name, Communicator& communicator, const StrategyOptions& options = {});
 std::vector<std::string> strategyNames();

@@ -41,42 +41,74 @@ Communicator::~Communicator()
 
 void Communicator::postSend(RequestSet& set, int destination, int tag, const void* data, size_t bytes)
 {
-  const char* cursor = static_cast<const char*>(data);
-  for (size_t chunk = 0, chunks = chunkCount(bytes); chunk < chunks; ++chunk)
+  postSendUpTo(set, destination, tag, data, bytes, bytes);
+}
+
+void Communicator::postReceive(RequestSet& set, int source, int tag, void* data, size_t bytes)
+{
+  postReceiveUpTo(set, source, tag, data, bytes, nullptr);
+  traffic_.bytesReceived += bytes;
+}
+
+// Chunk i of a message carries bytes [i * ChunkBytes, (i + 1) * ChunkBytes) of it, possibly none
+// when the message is shorter than its capacity.
+void Communicator::postSendUpTo(
+  RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity)
+{
+  const char* base = static_cast<const char*>(data);
+  for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
   {
-    const size_t length = std::min(ChunkBytes, bytes - chunk * ChunkBytes);
+    const size_t start = std::min(bytes, chunk * ChunkBytes);
+    const size_t length = std::min(ChunkBytes, bytes - start);
     set.requests_.emplace_back();
-    check(MPI_Isend(cursor, static_cast<int>(length), MPI_BYTE, destination, tag, comm_, &set.requests_.back()),
+    set.receivedBytes_.push_back(nullptr);
+    check(MPI_Isend(base + start, static_cast<int>(length), MPI_BYTE, destination, tag, comm_,
+            &set.requests_.back()),
       "MPI_Isend");
-    cursor += length;
     ++traffic_.messagesSent;
   }
   traffic_.bytesSent += bytes;
 }
 
-void Communicator::postReceive(RequestSet& set, int source, int tag, void* data, size_t bytes)
+void Communicator::postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received)
 {
   char* cursor = static_cast<char*>(data);
-  for (size_t chunk = 0, chunks = chunkCount(bytes); chunk < chunks; ++chunk)
+  if (received)
   {
-    const size_t length = std::min(ChunkBytes, bytes - chunk * ChunkBytes);
+    *received = 0;
+  }
+  for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
+  {
+    const size_t length = std::min(ChunkBytes, capacity - chunk * ChunkBytes);
     set.requests_.emplace_back();
+    set.receivedBytes_.push_back(received);
     check(MPI_Irecv(cursor, static_cast<int>(length), MPI_BYTE, source, tag, comm_, &set.requests_.back()),
       "MPI_Irecv");
     cursor += length;
     ++traffic_.messagesReceived;
   }
-  traffic_.bytesReceived += bytes;
 }
 
 void Communicator::waitAll(RequestSet& set)
 {
   if (!set.requests_.empty())
   {
-    check(MPI_Waitall(static_cast<int>(set.requests_.size()), set.requests_.data(), MPI_STATUSES_IGNORE),
+    set.statuses_.resize(set.requests_.size());
+    check(MPI_Waitall(static_cast<int>(set.requests_.size()), set.requests_.data(), set.statuses_.data()),
       "MPI_Waitall");
   }
+  for (size_t i = 0; i < set.receivedBytes_.size(); ++i)
+  {
+    if (set.receivedBytes_[i])
+    {
+      int count = 0;
+      MPI_Get_count(&set.statuses_[i], MPI_BYTE, &count);
+      *set.receivedBytes_[i] += size_t(count);
+      traffic_.bytesReceived += size_t(count);
+    }
+  }
   set.requests_.clear();
+  set.receivedBytes_.clear();
 }
 
 void Communicator::barrier()

@@ -1,6 +1,7 @@
 #pragma once
 // The only code that talks to MPI. Nonblocking point-to-point messages of any size (split below
-// 2^31 bytes), a few small collectives, and counters of everything sent and received.
+// 2^31 bytes), of known or bounded length, a few small collectives, and counters of everything
+// sent and received.
 #include <mpi.h>
 
 #include <cstddef>
@@ -27,6 +28,8 @@ public:
 private:
   friend class Communicator;
   std::vector<MPI_Request> requests_;
+  std::vector<size_t*> receivedBytes_; // per request: where a bounded receive adds its length
+  std::vector<MPI_Status> statuses_;
 };
 
 class Communicator
@@ -44,6 +47,11 @@ public:
   // Zero-byte messages are not sent: a schedule never posts one on either side.
   void postSend(RequestSet& set, int destination, int tag, const void* data, size_t bytes);
   void postReceive(RequestSet& set, int source, int tag, void* data, size_t bytes);
+  // A message whose length the receiver knows only a bound of (active-pixel encoded pieces). Both
+  // sides pass the same capacity, which fixes how many chunks travel; after waitAll, *received
+  // holds the length that arrived. bytes must not exceed capacity.
+  void postSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity);
+  void postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received);
   void waitAll(RequestSet& set);
 
   void barrier();

@@ -1,8 +1,9 @@
 # Each MPI test runs at every rank count the design names, oversubscribing the 2-core machine.
-set(SLIC_MPI_RANK_COUNTS 1 2 3 4 5 7 8 CACHE STRING "Rank counts for the MPI tests")
+set(SLIC_MPI_RANK_COUNTS 1 2 3 4 5 6 7 8 9 16 CACHE STRING "Rank counts for the MPI tests")
 set(mpi_tests
-  TestSLICMatchesReference
+  TestStrategiesMatchReference
   TestSLICTraffic
+  TestStrategyTraffic
 )
 foreach(test IN LISTS mpi_tests)
   add_executable(${test} ${test}.cxx MPITestMain.cxx)

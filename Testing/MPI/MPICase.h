@@ -1,8 +1,11 @@
 #pragma once
-// One composited frame of the synthetic scene on every rank of MPI_COMM_WORLD.
+// One composited frame of the synthetic scene on every rank of MPI_COMM_WORLD, and the strategy
+// configurations the MPI tests run.
+#include "StrategyConfig.h"
 #include "SyntheticScene.h"
 #include "strategy/Strategy.h"
 
+#include <cstring>
 #include <string>
 
 namespace slic::testing
@@ -15,7 +18,7 @@ struct SceneFrame
   Image result; // sized on the host only
 
   SceneFrame(const Communicator& comm, int width, int height, PixelFormat format, int view, int emptyRanks,
-    int hostRank, CompositeMode mode = CompositeMode::Over)
+    int hostRank, CompositeMode mode = CompositeMode::Over, bool transparent = false)
   {
     frame.width = width;
     frame.height = height;
@@ -28,7 +31,14 @@ struct SceneFrame
     frame.viewProjection = orbitCamera(cube, sphereDirections(7)[view % 7], width, height);
     const bool depth = mode == CompositeMode::ZBuffer;
     local.resize(format, width, height, depth);
-    renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, mode, local);
+    if (transparent)
+    {
+      local.clear();
+    }
+    else
+    {
+      renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, mode, local);
+    }
     if (comm.rank() == hostRank)
     {
       result.resize(format, width, height, depth);
@@ -38,8 +48,20 @@ struct SceneFrame
   std::string describe() const
   {
     return std::to_string(frame.width) + "x" + std::to_string(frame.height) + " " + toString(local.view().format) +
-      " host " + std::to_string(frame.hostRank);
+      " " + toString(frame.mode) + " host " + std::to_string(frame.hostRank);
   }
 };
+
+inline bool sameDepth(const ConstImageView& a, const ConstImageView& b)
+{
+  const size_t pixels = size_t(a.pixelCount());
+  return a.depth && b.depth && a.pixelCount() == b.pixelCount() &&
+    std::memcmp(a.depth, b.depth, pixels * sizeof(float)) == 0;
+}
+
+inline bool sameColor(const ConstImageView& a, const ConstImageView& b)
+{
+  return a.colorBytes == b.colorBytes && std::memcmp(a.color, b.color, a.colorBytes) == 0;
+}
 
 } // namespace slic::testing

@@ -14,6 +14,8 @@ struct Traffic
 {
   uint64_t sent = 0;
   uint64_t intoHost = 0;
+  uint64_t transfers = 0;     // span pieces and results that travel
+  uint64_t hostTransfers = 0; // ... into the host
 };
 
 // Pieces go to compositors; results and no-overlap spans go to the host.
@@ -29,17 +31,23 @@ Traffic predictFromSchedule(const Schedule& schedule, int host, size_t pixelByte
       const bool remote = schedule.cover(span)[0] != host;
       traffic.sent += remote ? bytes : 0;
       traffic.intoHost += remote ? bytes : 0;
+      traffic.transfers += remote;
+      traffic.hostTransfers += remote;
       continue;
     }
     traffic.sent += (k - 1) * bytes;
+    traffic.transfers += k - 1;
     if (span.compositor == host)
     {
       traffic.intoHost += (k - 1) * bytes;
+      traffic.hostTransfers += k - 1;
     }
     else
     {
       traffic.sent += bytes;
       traffic.intoHost += bytes;
+      ++traffic.transfers;
+      ++traffic.hostTransfers;
     }
   }
   return traffic;
@@ -102,4 +110,51 @@ TEST(SLICTraffic, CountsEqualTheSchedulesPredictionAndRespectTheBounds)
     }
   }
   EXPECT_EQ(frames, 14);
+}
+
+// On images with data in every pixel, active-pixel encoding costs each travelling span one
+// 8-byte record header; the host-aware policy matches its schedule too, and never lets more into
+// the host than the paper's rule.
+TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  for (const bool hostAware : { false, true })
+  {
+    for (const bool activePixels : { false, true })
+    {
+      StrategyOptions options;
+      options.activePixels = activePixels;
+      options.assignment = hostAware ? AssignmentRule::HostAware : AssignmentRule::Paper;
+      SLICStrategy slic(comm, options);
+      SLICStrategy paper(comm, {});
+      for (int view = 0; view < 7; ++view)
+      {
+        const int host = (view + 1) % comm.size();
+        const CompositeMode mode = view % 2 ? CompositeMode::ZBuffer : CompositeMode::Over;
+        SceneFrame scene(comm, 191, 173 + view, PixelFormat::RGBA8, view, 0, host, mode);
+        ImageView pixels = scene.local.view();
+        for (size_t i = 0; i < pixels.colorBytes; ++i)
+        {
+          pixels.color[i] = pixels.color[i] ? pixels.color[i] : uint8_t(1 + i % 5);
+        }
+        const FrameSummary summary =
+          summarize(comm, slic.composite(scene.frame, scene.local.view(), scene.result.view()), host);
+        const FrameSummary paperSummary =
+          summarize(comm, paper.composite(scene.frame, scene.local.view(), scene.result.view()), host);
+        if (comm.rank() != host)
+        {
+          continue;
+        }
+        const Traffic predicted = predictFromSchedule(slic.schedule(), host, wireBytesPerPixel(PixelFormat::RGBA8, mode));
+        const uint64_t header = activePixels ? 8 : 0;
+        const std::string where = scene.describe() + (activePixels ? " rle" : "") + (hostAware ? " host-aware" : "");
+        EXPECT_EQ(summary.bytesSentTotal, predicted.sent + header * predicted.transfers) << where;
+        EXPECT_EQ(summary.bytesIntoHost, predicted.intoHost + header * predicted.hostTransfers) << where;
+        if (!activePixels)
+        {
+          EXPECT_LE(summary.bytesIntoHost, paperSummary.bytesIntoHost) << where;
+        }
+      }
+    }
+  }
 }

@@ -1,5 +1,6 @@
 #include "BenchOptions.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace slic::bench
@@ -43,9 +44,10 @@ bool parseSize(const std::string& text, int& width, int& height)
 
 const char* usage()
 {
-  return "usage: slic-bench [--algorithm slic,reference] [--size WxH] [--views N] [--frames F]\n"
-         "                  [--format rgba8|rgba32f] [--scene boxes] [--empty-ranks E] [--margin M]\n"
-         "                  [--csv PATH] [--png-dir DIR]\n"
+  return "usage: slic-bench [--algorithm slic,direct-send,binary-swap,radix-k,reference] [--size WxH]\n"
+         "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
+         "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
+         "                  [--scene boxes] [--empty-ranks E] [--margin M] [--csv PATH] [--png-dir DIR]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M]\n";
 }
 
@@ -59,6 +61,17 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     {
       wantsHelp = true;
       return true;
+    }
+    if (flag == "--rle")
+    {
+      // A bare --rle turns encoding on; a value after it says on, off or both.
+      const std::string value = i + 1 < argc ? argv[i + 1] : "";
+      const bool hasValue = value == "on" || value == "off" || value == "both";
+      options.activePixels = value == "off" ? std::vector<bool>{ false }
+        : value == "both"                   ? std::vector<bool>{ false, true }
+                                            : std::vector<bool>{ true };
+      i += hasValue ? 1 : 0;
+      continue;
     }
     if (i + 1 >= argc)
     {
@@ -95,6 +108,20 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     else if (flag == "--margin")
     {
       ok = parseInt(value, 0, options.margin);
+    }
+    else if (flag == "--radix-k")
+    {
+      ok = parseInt(value, 2, options.radixK);
+    }
+    else if (flag == "--mode")
+    {
+      ok = parseCompositeMode(value, options.mode);
+    }
+    else if (flag == "--policy")
+    {
+      options.policies = splitList(value);
+      ok = !options.policies.empty() && std::all_of(options.policies.begin(), options.policies.end(),
+        [](const std::string& policy) { return policy == "paper" || policy == "host-aware"; });
     }
     else if (flag == "--format")
     {

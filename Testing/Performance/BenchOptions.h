@@ -11,6 +11,10 @@ namespace slic::bench
 struct BenchOptions
 {
   std::vector<std::string> algorithms{ "slic", "reference" };
+  std::vector<bool> activePixels{ false }; // --rle: on, off or both
+  std::vector<std::string> policies{ "paper" }; // slic's assignment: paper, host-aware
+  int radixK = 8;
+  CompositeMode mode = CompositeMode::Over;
   int width = 512;
   int height = 512;
   int views = 1;

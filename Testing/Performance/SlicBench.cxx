@@ -2,6 +2,7 @@
 // views, and reports time, traffic and the lower bounds. Run under mpiexec.
 #include "BenchOptions.h"
 #include "LowerBounds.h"
+#include "StrategyConfig.h"
 #include "SyntheticScene.h"
 #include "schedule/AssignmentPolicy.h"
 #include "strategy/Strategy.h"
@@ -60,16 +61,19 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
   return m;
 }
 
-const char* CsvHeader = "algorithm,ranks,width,height,format,view,time_s,schedule_s,bytes_sent_total,"
+const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,view,time_s,schedule_s,bytes_sent_total,"
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error\n";
 
-void writeRow(std::FILE* out, const std::string& algorithm, int ranks, const FrameDescription& frame,
+void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, const FrameDescription& frame,
   PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
 {
   const FrameSummary& s = m.summary;
-  std::fprintf(out, "%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6g\n", algorithm.c_str(),
-    ranks, frame.width, frame.height, toString(format), view, m.seconds, m.scheduleSeconds,
+  const char* policy = config.name != "slic" ? ""
+    : config.options.assignment == AssignmentRule::HostAware ? "host-aware"
+                                                              : "paper";
+  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6g\n",
+    config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width, frame.height, toString(format), view, m.seconds, m.scheduleSeconds,
     (unsigned long long)s.bytesSentTotal, (unsigned long long)s.bytesSentMaxRank,
     (unsigned long long)s.bytesIntoHost, (unsigned long long)s.messagesTotal, (unsigned long long)s.messagesMaxRank,
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
@@ -82,34 +86,65 @@ struct Totals
   int views = 0;
 };
 
-void printSummary(const BenchOptions& options, int ranks, const std::map<std::string, Totals>& totals)
+void printSummary(const BenchOptions& options, int ranks, const std::vector<testing::StrategyConfig>& configs,
+  const std::map<std::string, Totals>& totals)
 {
-  std::printf("\n%d ranks, %dx%d %s, %d view(s), median of %d frame(s) per view; means over views:\n", ranks,
-    options.width, options.height, toString(options.format), options.views, options.frames);
-  std::printf("%-12s %12s %14s %14s %14s %14s %10s\n", "algorithm", "time (s)", "bytes sent", "into host",
+  std::printf("\n%d ranks, %dx%d %s %s, %d view(s), median of %d frame(s) per view; means over views:\n", ranks,
+    options.width, options.height, toString(options.format), toString(options.mode), options.views, options.frames);
+  std::printf("%-24s %12s %14s %14s %14s %14s %10s\n", "algorithm", "time (s)", "bytes sent", "into host",
     "sent / bound", "host / bound", "max error");
-  for (const std::string& name : options.algorithms)
+  for (const testing::StrategyConfig& config : configs)
   {
+    const std::string name = config.label();
     const Totals& t = totals.at(name);
     const double n = std::max(t.views, 1);
-    std::printf("%-12s %12.5f %14.0f %14.0f %14.3f %14.3f %10.3g\n", name.c_str(), t.seconds / n, t.bytesSent / n,
+    std::printf("%-24s %12.5f %14.0f %14.0f %14.3f %14.3f %10.3g\n", name.c_str(), t.seconds / n, t.bytesSent / n,
       t.bytesIntoHost / n, t.frameBound > 0 ? t.bytesSent / t.frameBound : 0.0,
       t.hostBound > 0 ? t.bytesIntoHost / t.hostBound : 0.0, t.worstError);
   }
 }
 
+// Each algorithm with each encoding asked for; slic also with each assignment policy. The
+// reference has no options.
+std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
+{
+  std::vector<testing::StrategyConfig> configs;
+  for (const std::string& name : options.algorithms)
+  {
+    if (name == "reference")
+    {
+      configs.push_back({ name, {} });
+      continue;
+    }
+    const std::vector<std::string> policies = name == "slic" ? options.policies : std::vector<std::string>{ "paper" };
+    for (const bool activePixels : options.activePixels)
+    {
+      for (const std::string& policy : policies)
+      {
+        StrategyOptions strategyOptions;
+        strategyOptions.activePixels = activePixels;
+        strategyOptions.radixK = options.radixK;
+        strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
+        configs.push_back({ name, strategyOptions });
+      }
+    }
+  }
+  return configs;
+}
+
 int run(Communicator& comm, const BenchOptions& options)
 {
   const bool isHost = comm.rank() == Host;
+  const std::vector<testing::StrategyConfig> configs = configsOf(options);
   std::vector<std::unique_ptr<Strategy>> strategies;
-  for (const std::string& name : options.algorithms)
+  for (const testing::StrategyConfig& config : configs)
   {
-    strategies.push_back(createStrategy(name, comm));
+    strategies.push_back(createStrategy(config.name, comm, config.options));
     if (!strategies.back())
     {
       if (isHost)
       {
-        std::fprintf(stderr, "slic-bench: error: unknown algorithm '%s'\n", name.c_str());
+        std::fprintf(stderr, "slic-bench: error: unknown algorithm '%s'\n", config.name.c_str());
       }
       return 2;
     }
@@ -140,17 +175,20 @@ int run(Communicator& comm, const BenchOptions& options)
   frame.height = options.height;
   frame.hostRank = Host;
   frame.marginPixels = options.margin;
+  frame.mode = options.mode;
   frame.bounds = testing::cubeBlocks(comm.size(), std::min(options.emptyRanks, comm.size() - 1));
   Box cube;
   cube.min = Eigen::Vector3d::Zero();
   cube.max = Eigen::Vector3d::Ones();
   const auto directions = testing::sphereDirections(options.views);
-  Image local(options.format, options.width, options.height);
+  const bool depth = options.mode == CompositeMode::ZBuffer;
+  const size_t pixelBytes = wireBytesPerPixel(options.format, options.mode);
+  Image local(options.format, options.width, options.height, depth);
   Image expected, result;
   if (isHost)
   {
-    expected.resize(options.format, options.width, options.height);
-    result.resize(options.format, options.width, options.height);
+    expected.resize(options.format, options.width, options.height, depth);
+    result.resize(options.format, options.width, options.height, depth);
   }
   std::map<std::string, Totals> totals;
   FrameScheduler boundsScheduler;
@@ -164,11 +202,11 @@ int run(Communicator& comm, const BenchOptions& options)
     {
       boundsScheduler.compute(frame.bounds, { frame.width, frame.height, frame.viewProjection, frame.marginPixels },
         Host, true, PaperAssignment());
-      bounds = lowerBounds(boundsScheduler.footprints(), frame.height, Host, colorBytesPerPixel(options.format));
+      bounds = lowerBounds(boundsScheduler.footprints(), frame.height, Host, pixelBytes);
     }
     for (size_t a = 0; a < strategies.size(); ++a)
     {
-      const std::string& name = options.algorithms[a];
+      const std::string name = configs[a].label();
       Measurement m = measure(*strategies[a], frame, local, result, options.frames);
       if (!isHost)
       {
@@ -177,9 +215,9 @@ int run(Communicator& comm, const BenchOptions& options)
       m.maxAbsError = maxAbsDifference(result.view(), expected.view());
       if (csv)
       {
-        writeRow(csv, name, comm.size(), frame, options.format, view, m, bounds);
+        writeRow(csv, configs[a], comm.size(), frame, options.format, view, m, bounds);
       }
-      std::printf("[view %d/%d] %-12s %9.5f s  sent %11llu B  into host %11llu B  bound %11llu B  host bound %11llu B"
+      std::printf("[view %d/%d] %-24s %9.5f s  sent %11llu B  into host %11llu B  bound %11llu B  host bound %11llu B"
                   "  error %.3g\n",
         view + 1, options.views, name.c_str(), m.seconds, (unsigned long long)m.summary.bytesSentTotal,
         (unsigned long long)m.summary.bytesIntoHost, (unsigned long long)bounds.frameBytes,
@@ -211,7 +249,7 @@ int run(Communicator& comm, const BenchOptions& options)
   }
   if (isHost)
   {
-    printSummary(options, comm.size(), totals);
+    printSummary(options, comm.size(), configs, totals);
   }
   return 0;
 }

@@ -1,4 +1,5 @@
 set(unit_tests
+  TestActivePixels
   TestBlend
   TestGeometry
   TestSchedule

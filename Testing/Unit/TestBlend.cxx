@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -137,17 +138,68 @@ TEST(Blend, RGBA8ChainsOfPiecesAreUnbiasedAndBounded)
   EXPECT_LT(std::abs(signedError / samples), 0.25);
 }
 
-TEST(Blend, KeepNearestTakesTheSmallerDepthAndKeepsTheFirstOnTies)
+TEST(Blend, KeepNearestTakesTheSmallerDepthAndTheLowerColourOnTies)
 {
-  uint8_t color[12] = { 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3 };
-  float depth[3] = { 0.5f, 0.5f, 0.2f };
-  const uint8_t other[12] = { 9, 9, 9, 9, 8, 8, 8, 8, 7, 7, 7, 7 };
-  const float otherDepth[3] = { 0.4f, 0.5f, 0.3f };
-  keepNearest(PixelFormat::RGBA8, color, depth, other, otherDepth, 3);
+  uint8_t color[16] = { 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 9, 0, 0, 0 };
+  float depth[4] = { 0.5f, 0.5f, 0.2f, 0.7f };
+  const uint8_t other[16] = { 9, 9, 9, 9, 8, 8, 8, 8, 7, 7, 7, 7, 8, 9, 9, 9 };
+  const float otherDepth[4] = { 0.4f, 0.5f, 0.3f, 0.7f };
+  keepNearest(PixelFormat::RGBA8, color, depth, other, otherDepth, 4);
   EXPECT_EQ(color[0], 9);
-  EXPECT_EQ(color[4], 2);
+  EXPECT_EQ(color[4], 2);  // tie: 2,2,2,2 is below 8,8,8,8
   EXPECT_EQ(color[8], 3);
+  EXPECT_EQ(color[12], 8); // tie: 8,9,9,9 is below 9,0,0,0
   EXPECT_FLOAT_EQ(depth[0], 0.4f);
   EXPECT_FLOAT_EQ(depth[1], 0.5f);
   EXPECT_FLOAT_EQ(depth[2], 0.2f);
+}
+
+// Merging any number of images in any order and grouping gives the same bits: what lets every
+// z-buffer strategy equal the reference exactly.
+TEST(Blend, KeepNearestIsCommutativeAndAssociativeWithTies)
+{
+  std::mt19937 random(7);
+  constexpr size_t Pixels = 4096, Images = 5;
+  std::vector<std::vector<uint8_t>> colors(Images, std::vector<uint8_t>(Pixels * 4));
+  std::vector<std::vector<float>> depths(Images, std::vector<float>(Pixels));
+  for (size_t i = 0; i < Images; ++i)
+  {
+    for (auto& byte : colors[i])
+    {
+      byte = uint8_t(random() % 3); // few distinct values: many ties in colour too
+    }
+    for (auto& value : depths[i])
+    {
+      value = float(random() % 4) / 4.0f; // and in depth
+    }
+  }
+  auto mergeInOrder = [&](const std::vector<size_t>& order, std::vector<uint8_t>& color, std::vector<float>& depth)
+  {
+    color = colors[order[0]];
+    depth = depths[order[0]];
+    for (size_t i = 1; i < order.size(); ++i)
+    {
+      keepNearest(PixelFormat::RGBA8, color.data(), depth.data(), colors[order[i]].data(), depths[order[i]].data(), Pixels);
+    }
+  };
+  std::vector<size_t> order{ 0, 1, 2, 3, 4 };
+  std::vector<uint8_t> expectedColor, color;
+  std::vector<float> expectedDepth, depth;
+  mergeInOrder(order, expectedColor, expectedDepth);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    std::shuffle(order.begin(), order.end(), random);
+    mergeInOrder(order, color, depth);
+    ASSERT_EQ(color, expectedColor);
+    ASSERT_EQ(depth, expectedDepth);
+  }
+  // A tree: (0 1) (2 (3 4)).
+  std::vector<uint8_t> left = colors[0], right = colors[3];
+  std::vector<float> leftDepth = depths[0], rightDepth = depths[3];
+  keepNearest(PixelFormat::RGBA8, left.data(), leftDepth.data(), colors[1].data(), depths[1].data(), Pixels);
+  keepNearest(PixelFormat::RGBA8, right.data(), rightDepth.data(), colors[4].data(), depths[4].data(), Pixels);
+  keepNearest(PixelFormat::RGBA8, right.data(), rightDepth.data(), colors[2].data(), depths[2].data(), Pixels);
+  keepNearest(PixelFormat::RGBA8, left.data(), leftDepth.data(), right.data(), rightDepth.data(), Pixels);
+  EXPECT_EQ(left, expectedColor);
+  EXPECT_EQ(leftDepth, expectedDepth);
 }

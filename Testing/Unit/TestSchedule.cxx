@@ -331,3 +331,41 @@ TEST(Schedule, PaperRuleAssignsWithinTheCoverSet)
     }
   }
 }
+
+// The host-aware rule against the byte counts it is defined by: with the host among k covers,
+// blending on the host costs k - 1 pieces into it and k - 1 in total; elsewhere one result into
+// it and k in total. It must pick the host exactly when that lowers the total without raising
+// the host's ingress, and otherwise a cover the paper's rule could pick.
+TEST(Schedule, HostAwareRuleLowersTotalBytesOnlyWithoutRaisingHostIngress)
+{
+  const int32_t host = 4;
+  const HostAwareAssignment policy(host);
+  const PaperAssignment paper;
+  const std::vector<std::vector<int32_t>> covers = { { 1, 4 }, { 4, 9 }, { 2, 3 }, { 0, 4, 5 }, { 1, 2, 4, 8 },
+    { 3, 5, 7 }, { 4, 5, 6, 7, 8, 9, 10 } };
+  int hostChoices = 0;
+  for (const auto& cover : covers)
+  {
+    Span span;
+    span.coverCount = uint32_t(cover.size());
+    const bool hostCovers = std::find(cover.begin(), cover.end(), host) != cover.end();
+    for (span.y = 0; span.y < 40; ++span.y)
+    {
+      for (span.x0 = 0; span.x0 < 40; span.x0 += 3)
+      {
+        const int32_t chosen = policy.assign(span, cover.data());
+        ASSERT_NE(std::find(cover.begin(), cover.end(), chosen), cover.end());
+        const uint64_t k = cover.size();
+        const uint64_t hostIngressThere = k - 1, hostIngressElsewhere = 1;
+        const bool hostIsBetter = hostCovers && k - 1 < k && hostIngressThere <= hostIngressElsewhere;
+        EXPECT_EQ(chosen == host, hostIsBetter) << "k = " << k;
+        if (!hostCovers)
+        {
+          EXPECT_EQ(chosen, paper.assign(span, cover.data()));
+        }
+        hostChoices += chosen == host;
+      }
+    }
+  }
+  EXPECT_GT(hostChoices, 0);
+}

@@ -1,0 +1,66 @@
+#pragma once
+// Active-pixel encoding: a run of pixels as the lengths of its background and non-background
+// stretches, with only the non-background pixels' values (the paper's "optimized" baselines, and
+// IceT's sparse images). Background is exactly what the host's final image starts as: colour all
+// zero bits and, in z-buffer mode, depth 1. Blending a background pixel changes nothing, so
+// leaving it out is exact.
+//
+// Encoding of count pixels: records { uint32 background; uint32 active; colour[active];
+// depth[active] (z-buffer mode) } until count pixels are covered. No record is empty.
+#include "image/SpanPacking.h"
+
+#include <cstring>
+
+namespace slic
+{
+
+// The most bytes an encoding of pixels pixels can take (alternating single pixels).
+size_t activePixelCapacity(size_t pixels, const PixelLayout& layout);
+
+// Encodes count pixels from color (and depth in z-buffer mode); returns the end of what was written.
+uint8_t* encodeActivePixels(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
+  uint8_t* out);
+
+// Calls visit(offset, n, color, depth) for each stretch of n active pixels starting offset pixels
+// into the run; depth is null in over mode. Returns the end of the encoding, or null when
+// [in, end) does not start with a valid encoding of exactly count pixels. Never reads outside
+// [in, end).
+template <typename Visit>
+const uint8_t* forEachActiveRun(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout,
+  Visit&& visit)
+{
+  const size_t pixelBytes = layout.wireBytes();
+  size_t offset = 0;
+  while (offset < count)
+  {
+    uint32_t header[2];
+    if (size_t(end - in) < sizeof(header))
+    {
+      return nullptr;
+    }
+    std::memcpy(header, in, sizeof(header));
+    in += sizeof(header);
+    const size_t background = header[0], active = header[1];
+    if (background + active == 0 || background > count - offset || active > count - offset - background ||
+      size_t(end - in) / pixelBytes < active)
+    {
+      return nullptr;
+    }
+    offset += background;
+    if (active > 0)
+    {
+      const uint8_t* color = in;
+      const float* depth =
+        layout.hasDepth() ? reinterpret_cast<const float*>(in + active * layout.colorBytes()) : nullptr;
+      visit(offset, active, color, depth);
+    }
+    in += active * pixelBytes;
+    offset += active;
+  }
+  return in;
+}
+
+// The end of the encoding of count pixels at in, or null when it is not valid.
+const uint8_t* skipActivePixels(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout);
+
+} // namespace slic

@@ -1,0 +1,281 @@
+#include "strategy/PartitionExchange.h"
+
+#include "blend/Accumulate.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace slic
+{
+namespace
+{
+constexpr int CollectTag = 399;
+
+uint8_t* colorOf(const ImageView& image, const PixelLayout& layout, int64_t pixel)
+{
+  return image.color + size_t(pixel) * layout.colorBytes();
+}
+
+float* depthOf(const ImageView& image, const PixelLayout& layout, int64_t pixel)
+{
+  return layout.hasDepth() ? image.depth + pixel : nullptr;
+}
+
+size_t indexOf(const std::vector<int32_t>& members, int32_t rank)
+{
+  const auto found = std::find(members.begin(), members.end(), rank);
+  if (found == members.end())
+  {
+    throw std::logic_error("SLIC: a rank joined a round it is not a member of");
+  }
+  return size_t(found - members.begin());
+}
+} // namespace
+
+int64_t pixelCount(const Piece& piece)
+{
+  int64_t pixels = 0;
+  for (const PixelRange& range : piece)
+  {
+    pixels += range.count();
+  }
+  return pixels;
+}
+
+PixelRange partOf(PixelRange range, int parts, int index)
+{
+  const int64_t base = range.count() / parts, extra = range.count() % parts;
+  const int64_t begin = range.begin + base * index + std::min<int64_t>(index, extra);
+  return { begin, begin + base + (index < extra ? 1 : 0) };
+}
+
+void PartitionExchange::begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels)
+{
+  frame_ = &frame;
+  local_ = local;
+  codec_ = RangeCodec(frame.layout, activePixels);
+  working_.resize(local.format, local.width, local.height, frame.layout.hasDepth());
+  inWorking_ = false;
+}
+
+ConstImageView PartitionExchange::current() const
+{
+  return inWorking_ ? working_.view() : local_;
+}
+
+size_t PartitionExchange::capacity(const Piece& piece) const
+{
+  size_t bytes = 0;
+  for (const PixelRange& range : piece)
+  {
+    bytes += codec_.capacity(range.count());
+  }
+  return bytes;
+}
+
+uint8_t* PartitionExchange::pack(const ConstImageView& image, const Piece& piece, uint8_t* out) const
+{
+  for (const PixelRange& range : piece)
+  {
+    out = codec_.pack(image, range, out);
+  }
+  return out;
+}
+
+void PartitionExchange::accumulateImage(const ConstImageView& from, const Piece& piece, const ImageView& to,
+  bool first, Statistics& statistics) const
+{
+  const PixelLayout& layout = codec_.layout();
+  for (const PixelRange& range : piece)
+  {
+    statistics.blendedPixels += accumulateBehind(layout, colorOf(to, layout, range.begin),
+      depthOf(to, layout, range.begin), from.color + size_t(range.begin) * layout.colorBytes(),
+      layout.hasDepth() ? from.depth + range.begin : nullptr, size_t(range.count()), first);
+  }
+}
+
+void PartitionExchange::accumulateWire(const RangeCodec& codec, const uint8_t* wire, const uint8_t* end,
+  const Piece& piece, const ImageView& to, bool first, Statistics& statistics) const
+{
+  const PixelLayout& layout = codec.layout();
+  for (const PixelRange& range : piece)
+  {
+    if (range.isEmpty())
+    {
+      continue; // an empty receive buffer may have no address at all
+    }
+    wire = accumulatePacked(codec, wire, end, size_t(range.count()), colorOf(to, layout, range.begin),
+      depthOf(to, layout, range.begin), first, &statistics.blendedPixels);
+    if (!wire)
+    {
+      throw std::runtime_error("SLIC: a received piece does not hold the pixels its schedule says");
+    }
+  }
+}
+
+void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& statistics)
+{
+  Communicator& comm = communicator_;
+  const size_t members = round.members.size();
+  const size_t mine = indexOf(round.members, comm.rank());
+  const Piece& myPiece = round.pieces[mine];
+  const size_t receiveCapacity = capacity(myPiece);
+  sendOffset_.assign(members + 1, 0);
+  for (size_t m = 0; m < members; ++m)
+  {
+    sendOffset_[m + 1] = sendOffset_[m] + (m == mine ? 0 : capacity(round.pieces[m]));
+  }
+  sendBuffer_.resize(sendOffset_[members]);
+  receiveBuffer_.resize(receiveCapacity * members);
+  received_.assign(members, 0);
+  const double start = comm.now();
+  for (size_t m = 0; m < members; ++m)
+  {
+    if (m != mine && receiveCapacity > 0)
+    {
+      comm.postReceiveUpTo(receives_, round.members[m], tag, receiveBuffer_.data() + m * receiveCapacity,
+        receiveCapacity, &received_[m]);
+    }
+  }
+  const ConstImageView source = current();
+  for (size_t m = 0; m < members; ++m)
+  {
+    const size_t sendCapacity = sendOffset_[m + 1] - sendOffset_[m];
+    if (m != mine && sendCapacity > 0)
+    {
+      uint8_t* begin = sendBuffer_.data() + sendOffset_[m];
+      const uint8_t* end = pack(source, round.pieces[m], begin);
+      comm.postSendUpTo(sends_, round.members[m], tag, begin, size_t(end - begin), sendCapacity);
+    }
+  }
+  // The blend writes this rank's piece in place, so a piece already there is set aside first.
+  const RangeCodec dense(codec_.layout(), false);
+  if (inWorking_)
+  {
+    ownPiece_.resize(size_t(pixelCount(myPiece)) * codec_.layout().wireBytes());
+    uint8_t* cursor = ownPiece_.data();
+    for (const PixelRange& range : myPiece)
+    {
+      cursor = dense.pack(source, range, cursor);
+    }
+  }
+  comm.waitAll(receives_);
+  const double received = comm.now();
+  statistics.seconds.exchange += received - start;
+
+  const ImageView to = working_.view();
+  for (size_t m = 0; m < members; ++m)
+  {
+    if (m != mine)
+    {
+      const uint8_t* wire = receiveBuffer_.data() + m * receiveCapacity;
+      accumulateWire(codec_, wire, wire + received_[m], myPiece, to, m == 0, statistics);
+    }
+    else if (inWorking_)
+    {
+      accumulateWire(dense, ownPiece_.data(), ownPiece_.data() + ownPiece_.size(), myPiece, to, m == 0, statistics);
+    }
+    else
+    {
+      accumulateImage(local_, myPiece, to, m == 0, statistics);
+    }
+  }
+  const double blended = comm.now();
+  statistics.seconds.blend += blended - received;
+  comm.waitAll(sends_);
+  statistics.seconds.exchange += comm.now() - blended;
+  inWorking_ = true;
+}
+
+void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView& result, Statistics& statistics)
+{
+  Communicator& comm = communicator_;
+  const int me = comm.rank(), host = frame_->description->hostRank;
+  const double start = comm.now();
+  const ConstImageView source = current();
+  if (me != host)
+  {
+    const size_t sendCapacity = capacity(owned[me]);
+    sendBuffer_.resize(sendCapacity);
+    const uint8_t* end = pack(source, owned[me], sendBuffer_.data());
+    comm.postSendUpTo(sends_, host, CollectTag, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity);
+    comm.waitAll(sends_);
+    statistics.seconds.collect += comm.now() - start;
+    return;
+  }
+  receiveOffset_.assign(owned.size() + 1, 0);
+  for (size_t rank = 0; rank < owned.size(); ++rank)
+  {
+    receiveOffset_[rank + 1] = receiveOffset_[rank] + (int(rank) == host ? 0 : capacity(owned[rank]));
+  }
+  receiveBuffer_.resize(receiveOffset_.back());
+  received_.assign(owned.size(), 0);
+  for (size_t rank = 0; rank < owned.size(); ++rank)
+  {
+    const size_t bytes = receiveOffset_[rank + 1] - receiveOffset_[rank];
+    if (bytes > 0)
+    {
+      comm.postReceiveUpTo(receives_, int(rank), CollectTag, receiveBuffer_.data() + receiveOffset_[rank], bytes,
+        &received_[rank]);
+    }
+  }
+  for (const PixelRange& range : owned[host])
+  {
+    copyRange(source, codec_.layout(), range, result);
+  }
+  comm.waitAll(receives_);
+  Statistics unused;
+  for (size_t rank = 0; rank < owned.size(); ++rank)
+  {
+    if (int(rank) != host)
+    {
+      const uint8_t* wire = receiveBuffer_.data() + receiveOffset_[rank];
+      accumulateWire(codec_, wire, wire + received_[rank], owned[rank], result, true, unused);
+    }
+  }
+  statistics.seconds.collect += comm.now() - start;
+}
+
+void exchangeRadixRounds(PartitionExchange& exchange, const std::vector<int32_t>& participants,
+  const std::vector<int>& factors, PixelRange whole, int firstTag, GroupRound& scratch, Statistics& statistics)
+{
+  const auto found = std::find(participants.begin(), participants.end(), exchange.rank());
+  if (found == participants.end())
+  {
+    return;
+  }
+  const int index = int(found - participants.begin());
+  PixelRange range = whole;
+  int stride = 1;
+  for (size_t round = 0; round < factors.size(); ++round)
+  {
+    const int k = factors[round];
+    const int digit = (index / stride) % k;
+    const int groupBase = index - digit * stride;
+    scratch.members.resize(size_t(k));
+    scratch.pieces.resize(size_t(k));
+    for (int d = 0; d < k; ++d)
+    {
+      scratch.members[d] = participants[size_t(groupBase + d * stride)];
+      scratch.pieces[d].assign(1, partOf(range, k, d));
+    }
+    exchange.exchange(scratch, firstTag + int(round), statistics);
+    range = partOf(range, k, digit);
+    stride *= k;
+  }
+}
+
+PixelRange radixPiece(PixelRange whole, const std::vector<int>& factors, int index)
+{
+  PixelRange range = whole;
+  int stride = 1;
+  for (const int k : factors)
+  {
+    range = partOf(range, k, (index / stride) % k);
+    stride *= k;
+  }
+  return range;
+}
+
+} // namespace slic

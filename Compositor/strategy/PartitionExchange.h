@@ -1,0 +1,74 @@
+#pragma once
+// What direct send, binary swap and radix-k share. A piece of the image is a list of pixel ranges.
+// In a round, a group of ranks listed front to back swaps pieces: each member sends every other
+// member the part of its current image that lies in that member's piece, then blends what it got
+// for its own piece in the group's order. At the end every rank sends the host the piece it
+// owns. Every message goes straight from the rank that has the pixels to the rank that needs them.
+#include "image/RangeCodec.h"
+#include "strategy/Strategy.h"
+
+#include <vector>
+
+namespace slic
+{
+
+using Piece = std::vector<PixelRange>;
+
+int64_t pixelCount(const Piece& piece);
+
+// Part index of parts near-equal contiguous parts of range (the first range.count() % parts
+// parts have one pixel more).
+PixelRange partOf(PixelRange range, int parts, int index);
+
+// One group's round: after it, members[m] owns the group's blend over pieces[m].
+struct GroupRound
+{
+  std::vector<int32_t> members; // ranks, front to back (any fixed order in z-buffer mode)
+  std::vector<Piece> pieces;
+};
+
+class PartitionExchange
+{
+public:
+  explicit PartitionExchange(Communicator& communicator) : communicator_(communicator) {}
+  int rank() const { return communicator_.rank(); }
+
+  // Starts a frame: every rank owns its whole local image.
+  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels);
+  // Collective over round.members, which holds this rank; tag is the round's own.
+  void exchange(const GroupRound& round, int tag, Statistics& statistics);
+  // Collective. owned[r] is the piece rank r owns now; together the pieces tile the image.
+  void collect(const std::vector<Piece>& owned, const ImageView& result, Statistics& statistics);
+
+private:
+  // The image this rank's current piece lives in: its own until the first round has blended.
+  ConstImageView current() const;
+  size_t capacity(const Piece& piece) const;
+  uint8_t* pack(const ConstImageView& image, const Piece& piece, uint8_t* out) const;
+  void accumulateImage(const ConstImageView& from, const Piece& piece, const ImageView& to, bool first,
+    Statistics& statistics) const;
+  void accumulateWire(const RangeCodec& codec, const uint8_t* wire, const uint8_t* end, const Piece& piece,
+    const ImageView& to, bool first, Statistics& statistics) const;
+
+  Communicator& communicator_;
+  const PreparedFrame* frame_ = nullptr;
+  ConstImageView local_;
+  RangeCodec codec_;
+  Image working_; // the blended pieces this rank owns, at their places in the image
+  bool inWorking_ = false;
+  std::vector<uint8_t> sendBuffer_, receiveBuffer_, ownPiece_;
+  std::vector<size_t> sendOffset_, receiveOffset_, received_;
+  RequestSet receives_, sends_;
+};
+
+// Radix-k rounds over participants, ranks listed front to back: round i groups the participants
+// whose indices differ only in mixed-radix digit i (factors[0] varies fastest), so each group is
+// a run of consecutive blocks in visibility order and each blend an in-order merge. Collective
+// over participants; a rank outside them returns at once.
+void exchangeRadixRounds(PartitionExchange& exchange, const std::vector<int32_t>& participants,
+  const std::vector<int>& factors, PixelRange whole, int firstTag, GroupRound& scratch, Statistics& statistics);
+
+// The range participant index owns after those rounds.
+PixelRange radixPiece(PixelRange whole, const std::vector<int>& factors, int index);
+
+} // namespace slic

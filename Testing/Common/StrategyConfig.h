@@ -1,0 +1,52 @@
+#pragma once
+// A strategy by name with its options, labelled the same way by the tests and the benchmarks.
+#include "strategy/Strategy.h"
+
+#include <string>
+#include <vector>
+
+namespace slic::testing
+{
+
+struct StrategyConfig
+{
+  std::string name;
+  StrategyOptions options;
+  std::string label() const
+  {
+    std::string text = name;
+    text += options.activePixels ? "+rle" : "";
+    text += options.assignment == AssignmentRule::HostAware ? "+host-aware" : "";
+    text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";
+    return text;
+  }
+};
+
+// Every compositing strategy, dense and active-pixel encoded; radix-k also at k = 2 and k = 3.
+inline std::vector<StrategyConfig> allStrategyConfigs()
+{
+  std::vector<StrategyConfig> configs;
+  for (const bool activePixels : { false, true })
+  {
+    for (const char* name : { "slic", "direct-send", "binary-swap", "radix-k" })
+    {
+      StrategyOptions options;
+      options.activePixels = activePixels;
+      configs.push_back({ name, options });
+    }
+    StrategyOptions hostAware;
+    hostAware.activePixels = activePixels;
+    hostAware.assignment = AssignmentRule::HostAware;
+    configs.push_back({ "slic", hostAware });
+    for (const int k : { 2, 3 })
+    {
+      StrategyOptions radix;
+      radix.activePixels = activePixels;
+      radix.radixK = k;
+      configs.push_back({ "radix-k", radix });
+    }
+  }
+  return configs;
+}
+
+} // namespace slic::testing

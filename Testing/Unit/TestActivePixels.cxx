@@ -1,0 +1,219 @@
+// Active-pixel encoding: round trips of random run patterns in every layout, the capacity bound,
+// and rejection of every malformed or truncated encoding without reading outside it.
+#include "blend/Accumulate.h"
+#include "image/ActivePixels.h"
+#include "image/RangeCodec.h"
+#include "strategy/PartitionExchange.h"
+#include "strategy/RadixKStrategy.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <numeric>
+#include <random>
+
+using namespace slic;
+
+namespace
+{
+const PixelLayout Layouts[] = { { PixelFormat::RGBA8, CompositeMode::Over },
+  { PixelFormat::RGBA32F, CompositeMode::Over }, { PixelFormat::RGBA8, CompositeMode::ZBuffer },
+  { PixelFormat::RGBA32F, CompositeMode::ZBuffer } };
+
+// A random image whose pixels come in runs of background and data, longest runs 1 to 40.
+Image randomRuns(const PixelLayout& layout, int width, std::mt19937& random)
+{
+  Image image(layout.format, width, 1, layout.hasDepth());
+  image.clear();
+  ImageView view = image.view();
+  const int longest = 1 + int(random() % 40);
+  bool active = random() % 2;
+  for (int x = 0; x < width;)
+  {
+    const int run = 1 + int(random() % unsigned(longest));
+    for (int i = x; i < std::min(width, x + run) && active; ++i)
+    {
+      uint8_t* pixel = view.colorAt(i, 0);
+      pixel[random() % layout.colorBytes()] = uint8_t(1 + random() % 200);
+      if (layout.hasDepth())
+      {
+        view.depth[i] = random() % 3 ? float(random() % 1000) / 1000.0f : 1.0f;
+      }
+    }
+    x += run;
+    active = !active;
+  }
+  return image;
+}
+
+// An exactly sized heap copy, so that a read past its end is a read past an allocation.
+std::unique_ptr<uint8_t[]> exactCopy(const uint8_t* bytes, size_t size)
+{
+  std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(size, 1)]);
+  std::memcpy(copy.get(), bytes, size);
+  return copy;
+}
+} // namespace
+
+TEST(ActivePixels, RoundTripsEveryLayoutWithinTheCapacity)
+{
+  std::mt19937 random(11);
+  for (const PixelLayout& layout : Layouts)
+  {
+    for (int trial = 0; trial < 300; ++trial)
+    {
+      const int width = 1 + int(random() % 300);
+      const Image image = randomRuns(layout, width, random);
+      const ConstImageView view = image.view();
+      std::vector<uint8_t> wire(activePixelCapacity(size_t(width), layout));
+      const RangeCodec codec(layout, true);
+      const uint8_t* end = codec.pack(view, { 0, width }, wire.data());
+      ASSERT_LE(size_t(end - wire.data()), wire.size());
+
+      Image decoded(layout.format, width, 1, layout.hasDepth());
+      ImageView out = decoded.view();
+      ASSERT_EQ(accumulatePacked(codec, wire.data(), end, size_t(width), out.color, out.depth, true), end);
+      ASSERT_EQ(std::memcmp(out.color, view.color, view.colorBytes), 0);
+      if (layout.hasDepth())
+      {
+        ASSERT_EQ(std::memcmp(out.depth, view.depth, size_t(width) * sizeof(float)), 0);
+      }
+    }
+  }
+}
+
+TEST(ActivePixels, WorstCaseAlternationFitsTheCapacity)
+{
+  for (const PixelLayout& layout : Layouts)
+  {
+    for (int width : { 1, 2, 3, 4, 5, 100, 101 })
+    {
+      for (int phase : { 0, 1 })
+      {
+        Image image(layout.format, width, 1, layout.hasDepth());
+        image.clear();
+        for (int x = phase; x < width; x += 2)
+        {
+          image.view().colorAt(x, 0)[0] = 1;
+        }
+        std::vector<uint8_t> wire(activePixelCapacity(size_t(width), layout));
+        const uint8_t* end = encodeActivePixels(image.view().color, image.view().depth, size_t(width), layout, wire.data());
+        EXPECT_LE(size_t(end - wire.data()), wire.size()) << width << " phase " << phase;
+      }
+    }
+  }
+}
+
+TEST(ActivePixels, RejectsEveryTruncationAndCorruptHeaders)
+{
+  std::mt19937 random(5);
+  for (const PixelLayout& layout : Layouts)
+  {
+    const int width = 97;
+    const Image image = randomRuns(layout, width, random);
+    std::vector<uint8_t> wire(activePixelCapacity(size_t(width), layout));
+    const size_t size =
+      size_t(encodeActivePixels(image.view().color, image.view().depth, size_t(width), layout, wire.data()) - wire.data());
+    for (size_t cut = 0; cut < size; ++cut)
+    {
+      const auto copy = exactCopy(wire.data(), cut);
+      EXPECT_EQ(skipActivePixels(copy.get(), copy.get() + cut, size_t(width), layout), nullptr) << "cut at " << cut;
+    }
+    // A first record that claims too many pixels, or none.
+    for (const uint32_t header : { uint32_t(width + 1), uint32_t(0) })
+    {
+      auto copy = exactCopy(wire.data(), size);
+      const uint32_t words[2] = { header, 0 };
+      std::memcpy(copy.get(), words, sizeof(words));
+      EXPECT_EQ(skipActivePixels(copy.get(), copy.get() + size, size_t(width), layout), nullptr);
+    }
+    const auto whole = exactCopy(wire.data(), size);
+    EXPECT_EQ(skipActivePixels(whole.get(), whole.get() + size, size_t(width), layout), whole.get() + size);
+  }
+}
+
+TEST(ActivePixels, ArbitraryBytesAreRejectedOrStayInBounds)
+{
+  std::mt19937 random(3);
+  const PixelLayout layout{ PixelFormat::RGBA8, CompositeMode::Over };
+  int accepted = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const size_t size = random() % 64;
+    std::vector<uint8_t> bytes(size);
+    for (auto& byte : bytes)
+    {
+      byte = uint8_t(random() % 4); // small values make plausible headers
+    }
+    const auto copy = exactCopy(bytes.data(), size);
+    const size_t count = random() % 12;
+    const uint8_t* end = skipActivePixels(copy.get(), copy.get() + size, count, layout);
+    ASSERT_TRUE(end == nullptr || (end >= copy.get() && end <= copy.get() + size));
+    accepted += end != nullptr;
+  }
+  EXPECT_GT(accepted, 0);
+}
+
+TEST(Partition, PartsTileTheRangeInOrder)
+{
+  for (int64_t count : { 0, 1, 7, 1000, 1023 })
+  {
+    for (int parts = 1; parts <= 17; ++parts)
+    {
+      int64_t next = 5;
+      for (int i = 0; i < parts; ++i)
+      {
+        const PixelRange part = partOf({ 5, 5 + count }, parts, i);
+        ASSERT_EQ(part.begin, next);
+        ASSERT_LE(part.count(), count / parts + 1);
+        ASSERT_GE(part.count(), count / parts);
+        next = part.end;
+      }
+      ASSERT_EQ(next, 5 + count);
+    }
+  }
+}
+
+TEST(Partition, RadixFactorsMultiplyToTheRankCountAndStayWithinK)
+{
+  for (int k : { 2, 3, 4, 8, 16 })
+  {
+    for (int ranks = 1; ranks <= 130; ++ranks)
+    {
+      const std::vector<int> factors = radixKFactors(ranks, k);
+      ASSERT_EQ(std::accumulate(factors.begin(), factors.end(), 1, std::multiplies<int>()), ranks);
+      for (int factor : factors)
+      {
+        const bool prime = [&] { for (int d = 2; d * d <= factor; ++d) if (factor % d == 0) return false; return true; }();
+        ASSERT_TRUE(factor <= k || prime) << ranks << " ranks, k = " << k;
+        ASSERT_GE(factor, 2);
+      }
+    }
+  }
+  EXPECT_EQ(radixKFactors(64, 8), (std::vector<int>{ 8, 8 }));
+  EXPECT_EQ(radixKFactors(16, 2), (std::vector<int>{ 2, 2, 2, 2 }));
+  EXPECT_EQ(radixKFactors(11, 8), (std::vector<int>{ 11 }));
+  EXPECT_EQ(radixKFactors(12, 8), (std::vector<int>{ 6, 2 }));
+  EXPECT_THROW(radixKFactors(4, 1), std::invalid_argument);
+}
+
+TEST(Partition, RadixPiecesTileTheImage)
+{
+  for (int ranks : { 1, 5, 6, 12, 16 })
+  {
+    const std::vector<int> factors = radixKFactors(ranks, 4);
+    int64_t covered = 0;
+    for (int v = 0; v < ranks; ++v)
+    {
+      const PixelRange piece = radixPiece({ 0, 1000 }, factors, v);
+      covered += piece.count();
+      for (int w = 0; w < v; ++w)
+      {
+        const PixelRange other = radixPiece({ 0, 1000 }, factors, w);
+        ASSERT_TRUE(piece.end <= other.begin || other.end <= piece.begin || piece.isEmpty());
+      }
+    }
+    EXPECT_EQ(covered, 1000);
+  }
+}
