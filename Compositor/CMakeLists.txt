@@ -13,6 +13,7 @@ add_library(slic
   schedule/VisibilityOrder.cxx
   image/ActivePixels.cxx
   image/Image.cxx
+  image/PixelAudit.cxx
   image/SpanPacking.cxx
   blend/Accumulate.cxx
   blend/Blend.cxx

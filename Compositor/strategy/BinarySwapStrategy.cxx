@@ -47,7 +47,7 @@ void BinarySwapStrategy::compositeFrame(
     halvings_.push_back(2);
   }
 
-  exchange_.begin(frame, local, activePixels_);
+  exchange_.begin(frame, local, activePixels_, statistics);
   fold(frame, whole, statistics);
   exchangeRadixRounds(exchange_, participants_, halvings_, whole, FirstRoundTag, round_, statistics);
   owned_.assign(size_t(ranks), Piece{});

@@ -31,7 +31,7 @@ void DirectSendStrategy::compositeFrame(
     }
     owned_[size_t(round_.members[size_t(m)])] = piece;
   }
-  exchange_.begin(frame, local, activePixels_);
+  exchange_.begin(frame, local, activePixels_, statistics);
   exchange_.exchange(round_, RoundTag, statistics);
   exchange_.collect(owned_, result, statistics);
 }

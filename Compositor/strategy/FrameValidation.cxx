@@ -17,6 +17,7 @@ namespace
 enum Problem
 {
   BadSize,
+  TooLarge,
   ImageSizeMismatch,
   ShortColorBuffer,
   MissingDepthBuffer,
@@ -38,10 +39,11 @@ const char* describe(Problem problem)
   switch (problem)
   {
     case BadSize: return "the frame's width and height must be positive";
+    case TooLarge: return "the frame has more pixels than this machine can address";
     case ImageSizeMismatch: return "a rank's image size differs from the frame's size";
     case ShortColorBuffer: return "a rank's colour buffer is null or smaller than width x height pixels";
     case MissingDepthBuffer: return "z-buffer mode needs a depth buffer of width x height floats on every rank";
-    case UnsupportedFormat: return "this strategy does not support the image's pixel format in this mode";
+    case UnsupportedFormat: return "this strategy does not support the image's pixel format or the frame's mode";
     case NonFiniteMatrix: return "the view-projection matrix has a NaN or infinite entry";
     case SingularMatrix: return "the view-projection matrix is singular";
     case BoundsCountMismatch: return "the frame must hold one box per rank";
@@ -127,6 +129,12 @@ void checkImages(const FrameDescription& frame, const ConstImageView& local, con
     return;
   }
   const int64_t pixels = int64_t{ frame.width } * frame.height;
+  // Byte counts are size_t products of pixels and at most 20 bytes per pixel.
+  if (uint64_t(pixels) > std::numeric_limits<size_t>::max() / 32)
+  {
+    verdict.report(TooLarge);
+    return;
+  }
   if (local.width != frame.width || local.height != frame.height)
   {
     verdict.report(ImageSizeMismatch);
@@ -139,8 +147,10 @@ void checkImages(const FrameDescription& frame, const ConstImageView& local, con
   {
     verdict.report(MissingDepthBuffer);
   }
-  const bool formatSupported = local.format == PixelFormat::RGBA8 ? support.rgba8 : support.rgba32f;
-  if (!formatSupported || (zbuffer && !support.zbuffer))
+  const bool formatSupported = (local.format == PixelFormat::RGBA8 && support.rgba8) ||
+    (local.format == PixelFormat::RGBA32F && support.rgba32f);
+  const bool modeSupported = frame.mode == CompositeMode::Over || (zbuffer && support.zbuffer);
+  if (!formatSupported || !modeSupported)
   {
     verdict.report(UnsupportedFormat);
   }

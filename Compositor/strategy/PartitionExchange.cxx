@@ -50,8 +50,10 @@ PixelRange partOf(PixelRange range, int parts, int index)
   return { begin, begin + base + (index < extra ? 1 : 0) };
 }
 
-void PartitionExchange::begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels)
+void PartitionExchange::begin(
+  const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Statistics& statistics)
 {
+  auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   frame_ = &frame;
   local_ = local;
   codec_ = RangeCodec(frame.layout, activePixels);

@@ -33,8 +33,8 @@ public:
   explicit PartitionExchange(Communicator& communicator) : communicator_(communicator) {}
   int rank() const { return communicator_.rank(); }
 
-  // Starts a frame: every rank owns its whole local image.
-  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels);
+  // Starts a frame: every rank owns its whole local image, which is audited, since all of it travels.
+  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Statistics& statistics);
   // Collective over round.members, which holds this rank; tag is the round's own.
   void exchange(const GroupRound& round, int tag, Statistics& statistics);
   // Collective. owned[r] is the piece rank r owns now; together the pieces tile the image.

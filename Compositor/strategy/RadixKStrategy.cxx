@@ -65,7 +65,7 @@ void RadixKStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const PixelRange whole{ 0, local.pixelCount() };
-  exchange_.begin(frame, local, activePixels_);
+  exchange_.begin(frame, local, activePixels_, statistics);
   exchangeRadixRounds(exchange_, frame.visibilityOrder, factors_, whole, FirstRoundTag, round_, statistics);
   owned_.resize(frame.visibilityOrder.size());
   for (size_t v = 0; v < owned_.size(); ++v)

@@ -22,6 +22,7 @@ void ReferenceStrategy::compositeFrame(
   const size_t depthBytes = frame.layout.hasDepth() ? pixels * sizeof(float) : 0;
   const size_t imageBytes = colorBytes + depthBytes;
   const int host = description.hostRank;
+  auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   const double start = comm.now();
   // Images travel straight from the caller's buffers; the host lays each out as colour then depth.
   if (comm.rank() == host)

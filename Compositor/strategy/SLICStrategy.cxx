@@ -53,7 +53,7 @@ void SLICStrategy::compositeFrame(
 
   sizeMessages(frame);
   postReceives();
-  planAndPack(frame, local, result);
+  planAndPack(frame, local, result, statistics);
   postPieces();
   if (isHost)
   {
@@ -197,7 +197,8 @@ void SLICStrategy::postPieces()
 
 // Walks the spans in the same order as sizeMessages, so that every sender packs a peer's spans in
 // the order that peer reads them: no span headers travel.
-void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
+void SLICStrategy::planAndPack(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const int me = communicator().rank();
   const int host = frame.description->hostRank;
@@ -219,11 +220,15 @@ void SLICStrategy::planAndPack(const PreparedFrame& frame, const ConstImageView&
   {
     const Span& span = schedule().spans[index];
     const SpanRole role = roleOf(span, me, host);
+    const PixelRange segment = rowSegment(local, span.y, span.x0, span.x1);
+    if (role.sendTo >= 0 || role.blends || role.hostSource == host)
+    {
+      auditPixels(local, frame.layout, segment, statistics.invalidInput); // this rank's pixels go into the image
+    }
     if (role.sendTo >= 0)
     {
       uint8_t* out = pieceSendBuffer_.data() + sendCursor_[role.sendTo];
-      sendCursor_[role.sendTo] = size_t(codec_.pack(local, rowSegment(local, span.y, span.x0, span.x1), out) -
-        pieceSendBuffer_.data());
+      sendCursor_[role.sendTo] = size_t(codec_.pack(local, segment, out) - pieceSendBuffer_.data());
     }
     if (role.blends)
     {

@@ -75,7 +75,8 @@ private:
   void computeSchedule(const PreparedFrame& frame);
   void sizeMessages(const PreparedFrame& frame);
   void postReceives();
-  void planAndPack(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
+  void planAndPack(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics);
   uint32_t expectSlice(std::vector<Slot>& slots, const Span& span);
   void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ImageView& result);
   void postPieces();

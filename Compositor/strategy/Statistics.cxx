@@ -6,8 +6,8 @@ namespace slic
 FrameSummary summarize(Communicator& communicator, const Statistics& local, int hostRank)
 {
   const bool isHost = communicator.rank() == hostRank;
-  uint64_t sums[2] = { local.traffic.bytesSent, local.traffic.messagesSent };
-  communicator.allReduceSum(sums, 2);
+  uint64_t sums[3] = { local.traffic.bytesSent, local.traffic.messagesSent, local.invalidInput.invalidPixels };
+  communicator.allReduceSum(sums, 3);
   uint64_t maxima[6] = { local.traffic.bytesSent, local.traffic.messagesSent,
     isHost ? local.traffic.bytesReceived : 0, isHost ? local.spans : 0, local.spans, local.blendedPixels };
   communicator.allReduceMax(maxima, 6);
@@ -18,6 +18,7 @@ FrameSummary summarize(Communicator& communicator, const Statistics& local, int 
   FrameSummary summary;
   summary.bytesSentTotal = sums[0];
   summary.messagesTotal = sums[1];
+  summary.invalidPixelsTotal = sums[2];
   summary.bytesSentMaxRank = maxima[0];
   summary.messagesMaxRank = maxima[1];
   summary.bytesIntoHost = maxima[2];

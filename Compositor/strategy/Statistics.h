@@ -1,5 +1,6 @@
 #pragma once
 // What one frame cost, per rank and summed over ranks.
+#include "image/PixelAudit.h"
 #include "transport/Communicator.h"
 
 #include <cstdint>
@@ -23,6 +24,7 @@ struct Statistics
   TrafficCounters traffic;   // this rank's
   uint64_t spans = 0;        // in this rank's schedule (the host's holds every span)
   uint64_t blendedPixels = 0; // pixels this rank blended, counting each blend of two pieces once
+  PixelAudit invalidInput;   // pixels of this rank's image that break the premultiplied contract
 };
 
 // The figures a benchmark reports, identical on every rank.
@@ -37,6 +39,7 @@ struct FrameSummary
   uint64_t spansTotal = 0; // distinct spans: the host's schedule
   uint64_t spansMaxRank = 0;
   uint64_t blendedPixelsMaxRank = 0;
+  uint64_t invalidPixelsTotal = 0; // over every rank's audit
 };
 
 // Collective.

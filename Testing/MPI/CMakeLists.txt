@@ -2,6 +2,7 @@
 set(SLIC_MPI_RANK_COUNTS 1 2 3 4 5 6 7 8 9 16 CACHE STRING "Rank counts for the MPI tests")
 set(mpi_tests
   TestStrategiesMatchReference
+  TestBadInput
   TestSLICTraffic
   TestStrategyTraffic
 )

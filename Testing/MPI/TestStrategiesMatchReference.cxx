@@ -184,34 +184,3 @@ TEST(Strategies, RepeatedFramesOfChangingSizeReuseBuffersCorrectly)
     }
   }
 }
-
-TEST(Strategies, InvalidFrameFailsOnEveryRankAndTheNextFrameWorks)
-{
-  Communicator comm(MPI_COMM_WORLD);
-  std::vector<Candidate> candidates = makeCandidates(comm);
-  auto reference = createStrategy("reference", comm);
-  SceneFrame scene(comm, 40, 30, PixelFormat::RGBA8, 0, 0, 0);
-  FrameDescription bad = scene.frame;
-  bad.hostRank = comm.size();
-  Image expected = scene.result;
-  reference->composite(scene.frame, scene.local.view(), expected.view());
-  for (Candidate& candidate : candidates)
-  {
-    std::string message;
-    try
-    {
-      candidate.strategy->composite(bad, scene.local.view(), scene.result.view());
-    }
-    catch (const FrameError& error)
-    {
-      message = error.what();
-    }
-    EXPECT_NE(message.find("the host rank is outside the communicator"), std::string::npos)
-      << candidate.config.label() << ": " << message;
-    candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
-    if (comm.rank() == 0)
-    {
-      expectMatches(scene, expected, candidate.config, comm.size());
-    }
-  }
-}

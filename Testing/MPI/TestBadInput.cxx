@@ -1,0 +1,248 @@
+// Bad input, for every strategy: the frame is checked on every rank before any exchange, every
+// rank raises the same error, and the next, valid frame composites correctly. Pixels that break
+// the premultiplied contract are reported, not hidden. And the same input always gives the same
+// bits.
+#include "MPICase.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+
+using namespace slic;
+using namespace slic::testing;
+
+namespace
+{
+constexpr int Width = 40;
+constexpr int Height = 30;
+
+// What a bad case does to this rank's frame, image and result before compositing.
+struct Inputs
+{
+  FrameDescription frame;
+  ConstImageView local;
+  ImageView result;
+};
+
+struct BadCase
+{
+  const char* what;
+  const char* message; // expected in the error text on every rank
+  std::function<void(Inputs&, int rank, int ranks)> spoil;
+  int minimumRanks = 1; // overlap and disagreement need two ranks
+};
+
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+const double Infinity = std::numeric_limits<double>::infinity();
+
+std::vector<BadCase> badCases()
+{
+  return {
+    { "a smaller image on the last rank", "a rank's image size differs from the frame's size",
+      [](Inputs& in, int rank, int ranks) { in.local.width -= rank == ranks - 1 ? 1 : 0; } },
+    { "zero width", "width and height must be positive", [](Inputs& in, int, int) { in.frame.width = 0; } },
+    { "negative height", "width and height must be positive", [](Inputs& in, int, int) { in.frame.height = -3; } },
+    { "more pixels than memory can address", "more pixels than this machine can address",
+      [](Inputs& in, int, int) { in.frame.width = in.frame.height = std::numeric_limits<int32_t>::max(); } },
+    { "a null colour buffer on rank 0", "colour buffer is null or smaller",
+      [](Inputs& in, int rank, int) { in.local.color = rank == 0 ? nullptr : in.local.color; } },
+    { "a short colour buffer on the last rank", "colour buffer is null or smaller",
+      [](Inputs& in, int rank, int ranks) { in.local.colorBytes -= rank == ranks - 1 ? 1 : 0; } },
+    { "a pixel format no strategy knows", "does not support the image's pixel format",
+      [](Inputs& in, int, int) { in.local.format = in.result.format = static_cast<PixelFormat>(7); } },
+    { "a mode no strategy knows", "does not support the image's pixel format or the frame's mode",
+      [](Inputs& in, int, int) { in.frame.mode = static_cast<CompositeMode>(9); } },
+    { "z-buffer mode without depth", "z-buffer mode needs a depth buffer",
+      [](Inputs& in, int, int) { in.frame.mode = CompositeMode::ZBuffer; } },
+    { "a NaN matrix entry", "the view-projection matrix has a NaN or infinite entry",
+      [](Inputs& in, int, int) { in.frame.viewProjection(2, 1) = NaN; } },
+    { "an infinite matrix entry", "the view-projection matrix has a NaN or infinite entry",
+      [](Inputs& in, int, int) { in.frame.viewProjection(0, 3) = Infinity; } },
+    { "a singular matrix", "the view-projection matrix is singular",
+      [](Inputs& in, int, int) { in.frame.viewProjection.row(3) = in.frame.viewProjection.row(2); } },
+    { "NaN bounds", "a rank's bounds have a NaN or infinite value",
+      [](Inputs& in, int, int) { in.frame.bounds.back().max.y() = NaN; } },
+    { "infinite bounds", "a rank's bounds have a NaN or infinite value",
+      [](Inputs& in, int, int) { in.frame.bounds.front().min.x() = -Infinity; } },
+    { "one box too many", "the frame must hold one box per rank",
+      [](Inputs& in, int, int) { in.frame.bounds.push_back(in.frame.bounds.back()); } },
+    { "overlapping boxes in ordered mode", "ranks' bounds overlap",
+      [](Inputs& in, int, int) { in.frame.bounds.front().max = Eigen::Vector3d::Ones(); }, 2 },
+    { "a negative host rank", "the host rank is outside the communicator",
+      [](Inputs& in, int, int) { in.frame.hostRank = -1; } },
+    { "a host rank past the last", "the host rank is outside the communicator",
+      [](Inputs& in, int, int ranks) { in.frame.hostRank = ranks; } },
+    { "a negative margin", "the footprint margin must not be negative",
+      [](Inputs& in, int, int) { in.frame.marginPixels = -1; } },
+    { "the last rank's camera differs", "ranks disagree about the frame description",
+      [](Inputs& in, int rank, int ranks) { in.frame.viewProjection(0, 0) *= rank == ranks - 1 ? 1.0001 : 1.0; }, 2 },
+    { "the last rank's host differs", "ranks disagree about the frame description",
+      [](Inputs& in, int rank, int ranks) { in.frame.hostRank = rank == ranks - 1 ? 1 : 0; }, 2 },
+    { "the host's result of the wrong size", "the host's result image must match",
+      [](Inputs& in, int, int) { in.result.height = Height - 1; } },
+  };
+}
+
+struct Candidate
+{
+  StrategyConfig config;
+  std::unique_ptr<Strategy> strategy;
+};
+
+std::vector<Candidate> everyStrategy(Communicator& comm)
+{
+  std::vector<Candidate> candidates;
+  for (StrategyConfig& config : allStrategyConfigs())
+  {
+    auto strategy = createStrategy(config.name, comm, config.options);
+    candidates.push_back({ std::move(config), std::move(strategy) });
+  }
+  candidates.push_back({ { "reference", {} }, createStrategy("reference", comm) });
+  return candidates;
+}
+} // namespace
+
+TEST(BadInput, EveryRankRaisesTheSameErrorAndTheNextFrameWorks)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  std::vector<Candidate> candidates = everyStrategy(comm);
+  SceneFrame scene(comm, Width, Height, PixelFormat::RGBA32F, 1, 0, 0);
+  Image expected = scene.result;
+  createStrategy("reference", comm)->composite(scene.frame, scene.local.view(), expected.view());
+  for (const BadCase& bad : badCases())
+  {
+    if (comm.size() < bad.minimumRanks)
+    {
+      continue;
+    }
+    for (Candidate& candidate : candidates)
+    {
+      Inputs inputs{ scene.frame, scene.local.view(), scene.result.view() };
+      bad.spoil(inputs, comm.rank(), comm.size());
+      std::string message;
+      try
+      {
+        candidate.strategy->composite(inputs.frame, inputs.local, inputs.result);
+      }
+      catch (const FrameError& error)
+      {
+        message = error.what();
+      }
+      EXPECT_NE(message.find(bad.message), std::string::npos)
+        << candidate.config.label() << ", " << bad.what << ", rank " << comm.rank() << ": '" << message << "'";
+      // Every rank must have failed: a rank that went on would now be blocked in an exchange.
+      uint64_t failed = message.empty() ? 0 : 1;
+      comm.allReduceSum(&failed, 1);
+      EXPECT_EQ(failed, uint64_t(comm.size())) << bad.what;
+
+      candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+      if (comm.rank() == 0)
+      {
+        EXPECT_LE(maxAbsDifference(scene.result.view(), expected.view()), 1e-5)
+          << candidate.config.label() << " after " << bad.what;
+      }
+    }
+  }
+}
+
+TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  std::vector<Candidate> candidates = everyStrategy(comm);
+  for (const CompositeMode mode : { CompositeMode::Over, CompositeMode::ZBuffer })
+  {
+    // Every rank but the host holds nothing in over mode; in z-buffer mode all blocks overlap.
+    SceneFrame scene(comm, Width, Height, PixelFormat::RGBA8, 3, mode == CompositeMode::Over ? comm.size() - 1 : 0,
+      0, mode);
+    if (mode == CompositeMode::ZBuffer)
+    {
+      for (Box& box : scene.frame.bounds)
+      {
+        box.min = Eigen::Vector3d::Zero();
+        box.max = Eigen::Vector3d::Ones();
+      }
+    }
+    Image expected = scene.result;
+    createStrategy("reference", comm)->composite(scene.frame, scene.local.view(), expected.view());
+    for (Candidate& candidate : candidates)
+    {
+      candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+      if (comm.rank() == 0)
+      {
+        EXPECT_TRUE(sameColor(scene.result.view(), expected.view())) << candidate.config.label() << " " << toString(mode);
+      }
+    }
+  }
+}
+
+// Three pixels of the last rank's image break the contract inside its block: NaN, negative
+// colour, alpha above 1. Every strategy ships them, so every strategy reports them.
+TEST(BadInput, InvalidPixelsAreCountedWithTheFirstPosition)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  std::vector<Candidate> candidates = everyStrategy(comm);
+  SceneFrame scene(comm, Width, Height, PixelFormat::RGBA32F, 2, 0, 0);
+  const int spoiler = comm.size() - 1;
+  int64_t first = -1;
+  if (comm.rank() == spoiler)
+  {
+    float* rgba = reinterpret_cast<float*>(scene.local.view().color);
+    int spoiled = 0;
+    for (int64_t pixel = 0; pixel < int64_t(Width) * Height && spoiled < 3; ++pixel)
+    {
+      if (rgba[4 * pixel + 3] > 0.0f)
+      {
+        first = first < 0 ? pixel : first;
+        float* channel = rgba + 4 * pixel;
+        (spoiled == 0 ? channel[1] : spoiled == 1 ? channel[0] : channel[3]) =
+          spoiled == 0 ? std::numeric_limits<float>::quiet_NaN() : spoiled == 1 ? -0.25f : 1.5f;
+        ++spoiled;
+      }
+    }
+    ASSERT_EQ(spoiled, 3) << "the block must show at least three pixels";
+  }
+  for (Candidate& candidate : candidates)
+  {
+    const Statistics& statistics = candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+    const PixelAudit audit = statistics.invalidInput;
+    const FrameSummary summary = summarize(comm, statistics, 0);
+    EXPECT_EQ(summary.invalidPixelsTotal, 3u) << candidate.config.label();
+    EXPECT_EQ(audit.invalidPixels, comm.rank() == spoiler ? 3u : 0u) << candidate.config.label();
+    EXPECT_EQ(audit.firstInvalid, comm.rank() == spoiler ? first : -1) << candidate.config.label();
+  }
+}
+
+TEST(Determinism, TheSameInputGivesTheSameBitsEveryTime)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  for (const PixelFormat format : { PixelFormat::RGBA8, PixelFormat::RGBA32F })
+  {
+    for (const CompositeMode mode : { CompositeMode::Over, CompositeMode::ZBuffer })
+    {
+      SceneFrame scene(comm, 211, 97, format, 5, 0, 0, mode);
+      for (const StrategyConfig& config : allStrategyConfigs())
+      {
+        Image first = scene.result;
+        auto strategy = createStrategy(config.name, comm, config.options);
+        strategy->composite(scene.frame, scene.local.view(), first.view());
+        // A second frame through the same strategy, and a third through a fresh one.
+        strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+        Image third = scene.result;
+        createStrategy(config.name, comm, config.options)->composite(scene.frame, scene.local.view(), third.view());
+        if (comm.rank() == 0)
+        {
+          const std::string where = config.label() + " " + toString(format) + " " + toString(mode);
+          EXPECT_TRUE(sameColor(first.view(), scene.result.view())) << where;
+          EXPECT_TRUE(sameColor(first.view(), third.view())) << where;
+          if (mode == CompositeMode::ZBuffer)
+          {
+            EXPECT_TRUE(sameDepth(first.view(), third.view())) << where;
+          }
+        }
+      }
+    }
+  }
+}
