@@ -14,6 +14,20 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(SLIC_BUILD_TESTING "Build the unit, MPI and performance tests" ON)
 option(SLIC_ENABLE_VTK "Build the parts that use ParaView 5.11's VTK (bench scenes, PNG output)" ON)
+option(SLIC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SLIC_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+
+if(SLIC_SANITIZE OR SLIC_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SLIC_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SLIC_BUILD_FUZZERS needs clang (configure with CXX=clang++)")
+  endif()
+  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,3 +45,4 @@ if(SLIC_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
 endif()
+

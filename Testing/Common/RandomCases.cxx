@@ -172,6 +172,30 @@ void RandomCaseGenerator::size(int64_t maxPixels, RandomCase& c)
   }
 }
 
+bool RandomCaseGenerator::redrawCamera(RandomCase& c)
+{
+  std::vector<Box> nonEmpty;
+  for (const Box& box : c.boxes)
+  {
+    if (!box.isEmpty())
+    {
+      nonEmpty.push_back(box);
+    }
+  }
+  if (nonEmpty.empty())
+  {
+    return false;
+  }
+  Box domain = nonEmpty.front();
+  for (const Box& box : nonEmpty)
+  {
+    domain.min = domain.min.cwiseMin(box.min);
+    domain.max = domain.max.cwiseMax(box.max);
+  }
+  c.viewProjection = randomCamera(nonEmpty, domain, c.width, c.height, c.camera);
+  return true;
+}
+
 RandomCase RandomCaseGenerator::next(int64_t maxPixels)
 {
   RandomCase c;

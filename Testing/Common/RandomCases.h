@@ -34,6 +34,9 @@ public:
   std::vector<Box> randomDecomposition(const Box& domain, int blocks);
   Eigen::Matrix4d randomCamera(const std::vector<Box>& boxes, const Box& domain, int width, int height,
     std::string& kind);
+  // Draws a new camera for c's boxes and viewport (after either changed). False when every box is
+  // empty, leaving c as it was.
+  bool redrawCamera(RandomCase& c);
   std::mt19937_64& engine() { return random_; }
 
 private:

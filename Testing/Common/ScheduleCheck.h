@@ -1,0 +1,27 @@
+#pragma once
+// One scheduling problem against a brute-force per-pixel coverage count. The brute force casts a
+// ray through every pixel centre into every box, sharing no code with projection, hulls or scan
+// conversion; pixels whose ray grazes a box within a tolerance may go either way. Used by the
+// unit tests and the schedule fuzzer.
+#include "RandomCases.h"
+
+#include <cstdint>
+#include <string>
+
+namespace slic::testing
+{
+
+struct ScheduleTally
+{
+  int64_t definite = 0;
+  int64_t ambiguous = 0;
+  int64_t coveredPixels = 0;
+  int64_t overlapSpans = 0;
+  int64_t cases = 0;
+};
+
+// Checks the footprints against the brute force, each span's cover set against the footprints,
+// and every rank's own schedule against the host's. Returns what is wrong, or "" when all agree.
+std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tally);
+
+} // namespace slic::testing
