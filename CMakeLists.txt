@@ -39,6 +39,9 @@ if(SLIC_ENABLE_VTK)
 endif()
 
 add_subdirectory(Compositor)
+if(SLIC_ENABLE_VTK)
+  add_subdirectory(Plugin)
+endif()
 
 if(SLIC_BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -6,9 +6,14 @@
 namespace slic
 {
 
+// An empty range may come with buffers that have no address; memcpy must not see them.
 uint8_t* packRange(const ConstImageView& image, const PixelLayout& layout, PixelRange range, uint8_t* out)
 {
   const size_t count = size_t(range.count());
+  if (count == 0)
+  {
+    return out;
+  }
   const size_t colorBytes = count * layout.colorBytes();
   std::memcpy(out, image.color + size_t(range.begin) * layout.colorBytes(), colorBytes);
   out += colorBytes;
@@ -23,6 +28,10 @@ uint8_t* packRange(const ConstImageView& image, const PixelLayout& layout, Pixel
 const uint8_t* unpackRange(const uint8_t* in, const PixelLayout& layout, PixelRange range, const ImageView& image)
 {
   const size_t count = size_t(range.count());
+  if (count == 0)
+  {
+    return in;
+  }
   const size_t colorBytes = count * layout.colorBytes();
   std::memcpy(image.color + size_t(range.begin) * layout.colorBytes(), in, colorBytes);
   in += colorBytes;

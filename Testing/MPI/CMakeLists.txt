@@ -16,3 +16,14 @@ foreach(test IN LISTS mpi_tests)
     set_tests_properties(mpi.${test}.np${ranks} PROPERTIES LABELS mpi TIMEOUT 900 PROCESSORS 2)
   endforeach()
 endforeach()
+
+# Gigabyte images at the two rank counts the reliability issue names; they skip, saying so, on a
+# machine without the memory.
+add_executable(TestHugeImages TestHugeImages.cxx MPITestMain.cxx)
+target_link_libraries(TestHugeImages PRIVATE slic_testing GTest::gtest)
+foreach(ranks 2 3)
+  add_test(NAME mpi.TestHugeImages.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+            ${MPIEXEC_PREFLAGS} $<TARGET_FILE:TestHugeImages> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(mpi.TestHugeImages.np${ranks} PROPERTIES LABELS "mpi;huge" TIMEOUT 1200 PROCESSORS 2 RUN_SERIAL TRUE)
+endforeach()

@@ -9,6 +9,9 @@ endif()
 add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx)
 target_link_libraries(slic-schedule-bench PRIVATE slic_testing)
 
+add_executable(slic-soak SoakBench.cxx)
+target_link_libraries(slic-soak PRIVATE slic_testing)
+
 # The benchmarks must at least run: a tiny smoke run of each, not timed.
 add_test(NAME mpi.slic-bench.smoke
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
@@ -19,3 +22,8 @@ set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROC
 add_test(NAME unit.slic-schedule-bench.smoke
   COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3)
 set_tests_properties(unit.slic-schedule-bench.smoke PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME mpi.slic-soak.smoke
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 --oversubscribe $<TARGET_FILE:slic-soak>
+          --frames 200 --size 48 --pool 8)
+set_tests_properties(mpi.slic-soak.smoke PROPERTIES LABELS "mpi;soak" TIMEOUT 600 PROCESSORS 2
+  FAIL_REGULAR_EXPRESSION "error:")

@@ -51,7 +51,10 @@ Image randomRuns(const PixelLayout& layout, int width, std::mt19937& random)
 std::unique_ptr<uint8_t[]> exactCopy(const uint8_t* bytes, size_t size)
 {
   std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(size, 1)]);
-  std::memcpy(copy.get(), bytes, size);
+  if (size > 0)
+  {
+    std::memcpy(copy.get(), bytes, size);
+  }
   return copy;
 }
 } // namespace

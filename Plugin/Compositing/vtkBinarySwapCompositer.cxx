@@ -1,0 +1,10 @@
+#include "vtkBinarySwapCompositer.h"
+
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkBinarySwapCompositer);
+
+vtkBinarySwapCompositer::vtkBinarySwapCompositer()
+  : vtkSLICStrategyCompositer("binary-swap")
+{
+}

@@ -1,0 +1,160 @@
+/**
+ * @class   vtkSLICStrategyCompositer
+ * @brief   A vtkCompositer that composites with one of SLIC's strategies.
+ *
+ * The base of vtkSLICCompositer, vtkDirectSendCompositer, vtkBinarySwapCompositer and
+ * vtkRadixKCompositer. CompositeBuffer keeps vtkCompositer's contract: every rank calls it with
+ * its image, and the final image is left in pBuf (and zBuf) on the host rank (0 by default).
+ *
+ * Two modes:
+ * - z-buffer (the default, what vtkCompositedSynchronizedRenderers and
+ *   vtkCompositeRenderManager expect): colour and depth, the nearest pixel wins. Without a
+ *   renderer and every rank's bounds, every rank is taken to cover the whole image.
+ * - ordered (OrderedCompositing on, for volumes, which write no depth): premultiplied RGBA
+ *   blended front to back in visibility order. It needs the renderer (camera and image size) and
+ *   this rank's LocalBounds; the compositer gathers every rank's bounds and orders them itself.
+ *   An image with colour but no depth in z-buffer mode is refused with an error, since nearest-
+ *   depth compositing would silently drop the volume.
+ *
+ * Errors (a bad array, sizes that differ between ranks, a missing renderer, any problem the
+ * strategy's own validation finds) are agreed by all ranks before any pixel moves: every rank
+ * reports the same message through vtkErrorMacro and GetLastError, and pBuf is left untouched.
+ *
+ * After each call the last frame's statistics are readable on every rank.
+ */
+#ifndef vtkSLICStrategyCompositer_h
+#define vtkSLICStrategyCompositer_h
+
+#include "SLICCompositingModule.h" // for the export macro
+#include "vtkCompositer.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkRenderer;
+
+class SLICCOMPOSITING_EXPORT vtkSLICStrategyCompositer : public vtkCompositer
+{
+public:
+  vtkTypeMacro(vtkSLICStrategyCompositer, vtkCompositer);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void CompositeBuffer(vtkDataArray* pBuf, vtkFloatArray* zBuf, vtkDataArray* pTmp, vtkFloatArray* zTmp) override;
+
+  /**
+   * The strategy's name, as slic-bench spells it: slic, direct-send, binary-swap or radix-k.
+   */
+  const char* GetAlgorithm() const { return this->Algorithm.c_str(); }
+
+  ///@{
+  /**
+   * The renderer whose active camera and size describe the images (needed in ordered mode).
+   */
+  virtual void SetRenderer(vtkRenderer* renderer);
+  vtkGetObjectMacro(Renderer, vtkRenderer);
+  ///@}
+
+  ///@{
+  /**
+   * This rank's data bounds (xmin, xmax, ymin, ymax, zmin, zmax). Uninitialized bounds (min
+   * above max, the default) mean the rank holds no data.
+   */
+  vtkSetVector6Macro(LocalBounds, double);
+  vtkGetVector6Macro(LocalBounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * Blend premultiplied RGBA front to back in visibility order instead of by depth. Default off.
+   */
+  vtkSetMacro(OrderedCompositing, bool);
+  vtkGetMacro(OrderedCompositing, bool);
+  vtkBooleanMacro(OrderedCompositing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Send only non-background pixels, run-length encoded. Default off.
+   */
+  vtkSetMacro(ActivePixelEncoding, bool);
+  vtkGetMacro(ActivePixelEncoding, bool);
+  vtkBooleanMacro(ActivePixelEncoding, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Whole pixels by which each rank's footprint is dilated, for renderers that draw past their
+   * bounds. Must not be negative. Default 0.
+   */
+  vtkSetMacro(MarginPixels, int);
+  vtkGetMacro(MarginPixels, int);
+  ///@}
+
+  ///@{
+  /**
+   * The rank that receives the final image. Default 0, as vtkCompositer's contract has it.
+   */
+  vtkSetMacro(HostRank, int);
+  vtkGetMacro(HostRank, int);
+  ///@}
+
+  ///@{
+  /**
+   * The last frame, the same on every rank: seconds of each phase (the largest over ranks).
+   */
+  vtkGetMacro(CompositeTime, double);
+  vtkGetMacro(ScheduleTime, double);
+  vtkGetMacro(ExchangeTime, double);
+  vtkGetMacro(BlendTime, double);
+  vtkGetMacro(CollectTime, double);
+  ///@}
+
+  ///@{
+  /**
+   * The last frame's traffic: bytes and messages this rank sent, their totals over ranks, the
+   * bytes that entered the host, and pixels that broke the premultiplied contract (all ranks).
+   */
+  vtkGetMacro(BytesSent, vtkTypeUInt64);
+  vtkGetMacro(BytesSentTotal, vtkTypeUInt64);
+  vtkGetMacro(BytesIntoHost, vtkTypeUInt64);
+  vtkGetMacro(MessagesSent, vtkTypeUInt64);
+  vtkGetMacro(MessagesTotal, vtkTypeUInt64);
+  vtkGetMacro(InvalidPixels, vtkTypeUInt64);
+  ///@}
+
+  /**
+   * The last call's error, the same on every rank, or an empty string after a success.
+   */
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+protected:
+  explicit vtkSLICStrategyCompositer(const char* algorithm);
+  ~vtkSLICStrategyCompositer() override;
+
+  // The options a subclass adds: slic's assignment rule, radix-k's k. Changing one must call
+  // Modified() so that the strategy is rebuilt.
+  virtual int GetRadixK() const { return 8; }
+  virtual bool GetHostAwareAssignment() const { return false; }
+
+  vtkRenderer* Renderer = nullptr;
+  double LocalBounds[6] = { 1, -1, 1, -1, 1, -1 };
+  bool OrderedCompositing = false;
+  bool ActivePixelEncoding = false;
+  int MarginPixels = 0;
+  int HostRank = 0;
+
+  double CompositeTime = 0, ScheduleTime = 0, ExchangeTime = 0, BlendTime = 0, CollectTime = 0;
+  vtkTypeUInt64 BytesSent = 0, BytesSentTotal = 0, BytesIntoHost = 0, MessagesSent = 0, MessagesTotal = 0;
+  vtkTypeUInt64 InvalidPixels = 0;
+
+private:
+  vtkSLICStrategyCompositer(const vtkSLICStrategyCompositer&) = delete;
+  void operator=(const vtkSLICStrategyCompositer&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  std::string Algorithm;
+  std::string LastError;
+};
+
+#endif
