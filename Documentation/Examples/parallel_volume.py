@@ -177,9 +177,10 @@ def main():
     controller = start_controller()
     rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
     path = os.path.join(args.data, args.volume + ".vti")
-    if not os.path.isfile(path):
+    if not os.path.isfile(path) or not os.environ.get("DISPLAY"):
         if rank == 0:
-            print(f"parallel_volume: error: {path} is missing: run ./slic build, which extracts it", file=sys.stderr)
+            print(f"parallel_volume: error: needs {path} (./slic build extracts it) and an X display "
+                  "(run under xvfb-run -a)", file=sys.stderr)
         return 1
     block = BlockRenderer(path, args.volume, rank, ranks, args.width, args.height)
     compositer = make_compositer(args.algorithm, controller, block, args.rle)

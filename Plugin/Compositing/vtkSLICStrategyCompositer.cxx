@@ -296,22 +296,32 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
   {
     return;
   }
-  const slic::ConstImageView result = in.Result.view();
-  if (rgb)
+  this->WriteResult(pBuf, zBuf, rgb);
+}
+
+// In z-buffer mode a pixel no rank drew on (SLIC sends nothing there) keeps the host's own pixel:
+// the renderer's background, which need not be transparent black.
+void vtkSLICStrategyCompositer::WriteResult(vtkDataArray* pBuf, vtkFloatArray* zBuf, bool rgb)
+{
+  const slic::ConstImageView result = this->Internal->Result.view();
+  const vtkIdType pixels = pBuf->GetNumberOfTuples();
+  const size_t pixelBytes = slic::colorBytesPerPixel(result.format);
+  const size_t targetBytes = rgb ? 3 : pixelBytes;
+  uint8_t* target = static_cast<uint8_t*>(pBuf->GetVoidPointer(0));
+  float* depth = zBuf && !this->OrderedCompositing ? zBuf->GetPointer(0) : nullptr;
+  static constexpr uint8_t Zero[16] = {};
+  for (vtkIdType i = 0; i < pixels; ++i)
   {
-    unsigned char* target = bytes->GetPointer(0);
-    for (vtkIdType i = 0; i < pixels; ++i)
+    const uint8_t* color = result.color + size_t(i) * pixelBytes;
+    if (depth && result.depth[i] == 1.0f && std::memcmp(color, Zero, pixelBytes) == 0)
     {
-      std::memcpy(target + 3 * i, result.color + 4 * i, 3);
+      continue;
     }
-  }
-  else
-  {
-    std::memcpy(pBuf->GetVoidPointer(0), result.color, result.colorBytes);
-  }
-  if (!ordered)
-  {
-    std::memcpy(zBuf->GetPointer(0), result.depth, size_t(pixels) * sizeof(float));
+    std::memcpy(target + size_t(i) * targetBytes, color, targetBytes);
+    if (depth)
+    {
+      depth[i] = result.depth[i];
+    }
   }
 }
 

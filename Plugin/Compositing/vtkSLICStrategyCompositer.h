@@ -84,7 +84,8 @@ public:
   ///@{
   /**
    * Whole pixels by which each rank's footprint is dilated, for renderers that draw past their
-   * bounds. Must not be negative. Default 0.
+   * bounds. Must not be negative. Default 1: VTK's GPU volume ray caster draws up to one pixel
+   * beyond the pixel-centre footprint of a block's bounds.
    */
   vtkSetMacro(MarginPixels, int);
   vtkGetMacro(MarginPixels, int);
@@ -140,7 +141,7 @@ protected:
   double LocalBounds[6] = { 1, -1, 1, -1, 1, -1 };
   bool OrderedCompositing = false;
   bool ActivePixelEncoding = false;
-  int MarginPixels = 0;
+  int MarginPixels = 1;
   int HostRank = 0;
 
   double CompositeTime = 0, ScheduleTime = 0, ExchangeTime = 0, BlendTime = 0, CollectTime = 0;
@@ -150,6 +151,8 @@ protected:
 private:
   vtkSLICStrategyCompositer(const vtkSLICStrategyCompositer&) = delete;
   void operator=(const vtkSLICStrategyCompositer&) = delete;
+
+  void WriteResult(vtkDataArray* pBuf, vtkFloatArray* zBuf, bool rgb);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

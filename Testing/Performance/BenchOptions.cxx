@@ -47,7 +47,8 @@ const char* usage()
   return "usage: slic-bench [--algorithm slic,direct-send,binary-swap,radix-k,reference] [--size WxH]\n"
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
-         "                  [--scene boxes] [--empty-ranks E] [--margin M] [--csv PATH] [--png-dir DIR]\n"
+         "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
+         "                  [--csv PATH] [--png-dir DIR]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M]\n";
 }
 
@@ -130,7 +131,11 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     else if (flag == "--scene")
     {
       options.scene = value;
-      ok = value == "boxes";
+      ok = value == "boxes" || value == "ct" || value == "mri";
+    }
+    else if (flag == "--data")
+    {
+      options.dataDirectory = value;
     }
     else if (flag == "--csv")
     {

@@ -21,9 +21,10 @@ struct BenchOptions
   int frames = 5;
   int blocks = 64; // slic-schedule-bench only: ranks are simulated
   int emptyRanks = 0;
-  int margin = 0;
+  int margin = -1; // footprint margin in pixels; -1: the scene's own (0 for boxes, 1 for volumes)
   PixelFormat format = PixelFormat::RGBA8;
-  std::string scene = "boxes";
+  std::string scene = "boxes"; // or ct, mri: real volumes rendered with VTK (Data/README.md)
+  std::string dataDirectory;   // of ct.vti and mri.vti; default the build's Data
   std::string csvPath;
   std::string pngDirectory;
 };

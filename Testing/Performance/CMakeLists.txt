@@ -1,9 +1,12 @@
 add_executable(slic-bench SlicBench.cxx BenchOptions.cxx LowerBounds.cxx)
 target_link_libraries(slic-bench PRIVATE slic_testing)
 if(SLIC_ENABLE_VTK)
-  target_sources(slic-bench PRIVATE PNGOutput.cxx)
-  target_compile_definitions(slic-bench PRIVATE SLIC_BENCH_PNG=1)
-  target_link_libraries(slic-bench PRIVATE VTK::IOImage VTK::CommonDataModel)
+  target_sources(slic-bench PRIVATE PNGOutput.cxx VolumeScene.cxx)
+  target_compile_definitions(slic-bench PRIVATE SLIC_BENCH_PNG=1
+    SLIC_DEFAULT_DATA_DIRECTORY="${CMAKE_BINARY_DIR}/Data")
+  target_link_libraries(slic-bench PRIVATE VTK::IOImage VTK::IOXML VTK::CommonDataModel VTK::ImagingCore
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+  vtk_module_autoinit(TARGETS slic-bench MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 endif()
 
 add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx)

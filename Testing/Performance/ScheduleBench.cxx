@@ -60,7 +60,7 @@ int main(int argc, char** argv)
   for (int v = 0; v < options.views; ++v)
   {
     const ViewGeometry view{ options.width, options.height,
-      testing::orbitCamera(cube, directions[v], options.width, options.height), options.margin };
+      testing::orbitCamera(cube, directions[v], options.width, options.height), std::max(options.margin, 0) };
     double worst = 0.0, sum = 0.0, mostSpans = 0.0;
     for (int rank = 1; rank < options.blocks; ++rank)
     {

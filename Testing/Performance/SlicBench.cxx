@@ -8,11 +8,14 @@
 #include "strategy/Strategy.h"
 #ifdef SLIC_BENCH_PNG
 #include "PNGOutput.h"
+#include "VolumeScene.h"
 #endif
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -132,6 +135,63 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
   return configs;
 }
 
+// Sets every rank's bounds, and renderView, which sets the camera of a view and renders this
+// rank's image for it. False, with a message from the host, when the scene cannot be had.
+bool prepareScene(Communicator& comm, const BenchOptions& options, FrameDescription& frame, Image& local,
+  std::function<void(int view)>& renderView)
+{
+  const auto directions = testing::sphereDirections(options.views);
+  if (options.scene == "boxes")
+  {
+    frame.bounds = testing::cubeBlocks(comm.size(), std::min(options.emptyRanks, comm.size() - 1));
+    renderView = [&comm, &frame, &local, &options, directions](int view)
+    {
+      Box cube;
+      cube.min = Eigen::Vector3d::Zero();
+      cube.max = Eigen::Vector3d::Ones();
+      frame.viewProjection = testing::orbitCamera(cube, directions[size_t(view)], options.width, options.height);
+      testing::renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, frame.mode, local);
+    };
+    return true;
+  }
+  std::string error = options.mode == CompositeMode::Over ? "" : "the ct and mri scenes are volumes: --mode over";
+#ifdef SLIC_BENCH_PNG
+  std::shared_ptr<VolumeScene> scene;
+  if (error.empty())
+  {
+    const char* environment = std::getenv("SLIC_DATA");
+    const std::string directory = !options.dataDirectory.empty() ? options.dataDirectory
+      : environment                                             ? environment
+                                                                : SLIC_DEFAULT_DATA_DIRECTORY;
+    const std::string path = directory + "/" + options.scene + ".vti";
+    try
+    {
+      scene = std::make_shared<VolumeScene>(path, options.scene, comm.rank(), comm.size(), options.width, options.height);
+    }
+    catch (const std::exception& failure)
+    {
+      error = failure.what();
+    }
+  }
+  uint64_t failed = error.empty() ? 0 : 1;
+  comm.allReduceMax(&failed, 1);
+  if (failed == 0)
+  {
+    frame.bounds = scene->blocks();
+    renderView = [scene, &frame, &local, directions](int view)
+    { frame.viewProjection = scene->render(directions[size_t(view)], local); };
+    return true;
+  }
+#else
+  error = "this build has no VTK (SLIC_ENABLE_VTK is off), so no " + options.scene + " scene";
+#endif
+  if (comm.rank() == Host)
+  {
+    std::fprintf(stderr, "slic-bench: error: %s\n", error.empty() ? "another rank could not load the volume" : error.c_str());
+  }
+  return false;
+}
+
 int run(Communicator& comm, const BenchOptions& options)
 {
   const bool isHost = comm.rank() == Host;
@@ -174,13 +234,9 @@ int run(Communicator& comm, const BenchOptions& options)
   frame.width = options.width;
   frame.height = options.height;
   frame.hostRank = Host;
-  frame.marginPixels = options.margin;
+  // VTK's GPU ray caster draws up to a pixel past a block's projected bounds (Design.md).
+  frame.marginPixels = options.margin >= 0 ? options.margin : options.scene == "boxes" ? 0 : 1;
   frame.mode = options.mode;
-  frame.bounds = testing::cubeBlocks(comm.size(), std::min(options.emptyRanks, comm.size() - 1));
-  Box cube;
-  cube.min = Eigen::Vector3d::Zero();
-  cube.max = Eigen::Vector3d::Ones();
-  const auto directions = testing::sphereDirections(options.views);
   const bool depth = options.mode == CompositeMode::ZBuffer;
   const size_t pixelBytes = wireBytesPerPixel(options.format, options.mode);
   Image local(options.format, options.width, options.height, depth);
@@ -190,12 +246,16 @@ int run(Communicator& comm, const BenchOptions& options)
     expected.resize(options.format, options.width, options.height, depth);
     result.resize(options.format, options.width, options.height, depth);
   }
+  std::function<void(int view)> renderView;
+  if (!prepareScene(comm, options, frame, local, renderView))
+  {
+    return 2;
+  }
   std::map<std::string, Totals> totals;
   FrameScheduler boundsScheduler;
   for (int view = 0; view < options.views; ++view)
   {
-    frame.viewProjection = testing::orbitCamera(cube, directions[view], options.width, options.height);
-    testing::renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, frame.mode, local);
+    renderView(view);
     reference->composite(frame, local.view(), expected.view());
     LowerBounds bounds;
     if (isHost)

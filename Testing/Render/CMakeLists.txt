@@ -14,8 +14,22 @@ foreach(ranks 2 3 4 8)
     ENVIRONMENT "${python_path}" DEPENDS python.import)
 endforeach()
 
+foreach(ranks 3 4)
+  add_test(NAME render.ZBuffer.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_zbuffer.py --data ${CMAKE_BINARY_DIR}/Data --baselines ${baselines})
+  set_tests_properties(render.ZBuffer.np${ranks} PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "${python_path}")
+endforeach()
+
 add_test(NAME python.import COMMAND ${python} -c "import slic; slic.vtkSLICCompositer(); print('import slic: ok')")
 set_tests_properties(python.import PROPERTIES LABELS python ENVIRONMENT "${python_path}")
+
+# Installed into a prefix, the package imports from that prefix's site-packages.
+set(prefix ${CMAKE_BINARY_DIR}/Testing/install-prefix)
+add_test(NAME python.install
+  COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${prefix}' > /dev/null && PYTHONPATH='${prefix}/lib/python3/dist-packages' ${python} -c \"import slic; assert slic.__file__.startswith('${prefix}'), slic.__file__; print('installed', slic.vtkRadixKCompositer().GetAlgorithm())\"")
+set_tests_properties(python.install PROPERTIES LABELS python PASS_REGULAR_EXPRESSION "installed radix-k")
 
 foreach(algorithm slic direct-send binary-swap radix-k)
   set(image ${CMAKE_BINARY_DIR}/Testing/parallel_volume-${algorithm}.png)
@@ -24,3 +38,11 @@ foreach(algorithm slic direct-send binary-swap radix-k)
   set_tests_properties(python.parallel_volume.${algorithm} PROPERTIES LABELS python TIMEOUT 600 PROCESSORS 2
     ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:")
 endforeach()
+
+# slic-bench on the real volume must at least run: a tiny smoke run, not timed.
+add_test(NAME render.slic-bench.ct.smoke
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench> --scene ct
+          --algorithm slic,direct-send,binary-swap,radix-k --rle both --size 96x64 --views 2 --frames 1
+          --data ${CMAKE_BINARY_DIR}/Data)
+set_tests_properties(render.slic-bench.ct.smoke PROPERTIES LABELS render TIMEOUT 300 PROCESSORS 2
+  FAIL_REGULAR_EXPRESSION "error:")

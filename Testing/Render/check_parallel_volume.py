@@ -7,10 +7,10 @@ compositer (slic, direct-send, binary-swap, radix-k). Rank 0 checks each result
   - against its own serial render of the whole volume (no compositing at all), and
   - SLIC's against direct send's, pixel for pixel: direct send ships every pixel, so equality
     proves that SLIC's footprints lost nothing at the block seams.
+And the volume composited by depth instead must fail with the same clear error on every rank.
 Exit status 0 when all hold; 1 with the reasons on rank 0 otherwise. --generate writes the
 baselines instead of comparing with them.
 """
-import argparse
 import os
 import sys
 
@@ -19,9 +19,9 @@ from mpi4py import MPI
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Documentation", "Examples"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import parallel_volume as pv  # noqa: E402
-from image_difference import difference, load_png  # noqa: E402
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkUnsignedCharArray  # noqa: E402
+from image_difference import load_png  # noqa: E402
+from render_check import as_rgb, compare, environment_ready, parse_arguments  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray  # noqa: E402
 
 ALGORITHMS = ["slic", "direct-send", "binary-swap", "radix-k"]
 # Block seams resample the volume: a few pixels differ from the serial render (measured: 0.014%
@@ -31,33 +31,14 @@ SERIAL_LIMITS = {"mean": 1.0, "beyond": 0.005}
 BASELINE_LIMITS = {"mean": 0.5, "beyond": 0.002}
 
 
-def as_rgb(rgba):
-    return vtk_to_numpy(rgba).reshape(-1, 4)[:, :3].astype(int)
-
-
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--data", required=True)
-    parser.add_argument("--baselines", required=True)
-    parser.add_argument("--size", default="256x256")
-    parser.add_argument("--views", default="0,1,2")
-    parser.add_argument("--generate", action="store_true")
-    args = parser.parse_args()
-    width, height = (int(v) for v in args.size.split("x"))
+    args = parse_arguments(with_views=True)
+    width, height = args.width, args.height
     comm = MPI.COMM_WORLD
     rank, ranks = comm.Get_rank(), comm.Get_size()
-    problems = []
-    path = os.path.join(args.data, "ct.vti")
-    if not os.environ.get("DISPLAY"):
-        problems.append("no X display: run under xvfb-run -a")
-    if not os.path.isfile(path):
-        problems.append(f"{path} is missing: ./slic build extracts it from invesalius-examples")
-    problems = comm.allreduce(problems if rank == 0 else [], op=MPI.SUM)
-    if problems:
-        if rank == 0:
-            print("check_parallel_volume: error: " + "; ".join(problems), file=sys.stderr)
+    if not environment_ready(args, comm, "check_parallel_volume"):
         return 1
-
+    path = args.volume
     controller = pv.start_controller()
     block = pv.BlockRenderer(path, "ct", rank, ranks, width, height)
     serial = pv.BlockRenderer(path, "ct", 0, 1, width, height) if rank == 0 else None
@@ -90,17 +71,23 @@ def main():
         if expected is None:
             failures.append(f"{baseline} is missing (run with --generate)")
         for algorithm, result in results.items():
-            for what, other, limits in [("serial render", reference, SERIAL_LIMITS),
-                                        ("baseline", expected, BASELINE_LIMITS)]:
-                if other is None:
-                    continue
-                mean, beyond = difference(result, other)
-                if mean > limits["mean"] or beyond > limits["beyond"]:
-                    failures.append(f"view {view}, {algorithm} against the {what}: mean difference {mean:.3f}, "
-                                    f"{100 * beyond:.3f}% of pixels beyond 16 levels")
+            compare(f"view {view}, {algorithm}", result,
+                    [("serial render", reference, SERIAL_LIMITS), ("baseline", expected, BASELINE_LIMITS)], failures)
         if "slic" in results and "direct-send" in results and (results["slic"] != results["direct-send"]).any():
             failures.append(f"view {view}: SLIC's image differs from direct send's, so a footprint lost pixels")
-    failures = comm.bcast(failures, root=0)
+    # A volume writes no depth: compositing it by depth must be refused, on every rank, not
+    # turned into a wrong image.
+    depth = vtkFloatArray()
+    block.window.GetZbufferData(0, 0, width - 1, height - 1, depth)
+    image.DeepCopy(rendered)
+    by_depth = pv.COMPOSITERS["slic"]()
+    by_depth.SetController(controller)
+    by_depth.SetGlobalWarningDisplay(0)
+    by_depth.CompositeBuffer(image, depth, scratch, vtkFloatArray())
+    if "turn OrderedCompositing on" not in by_depth.GetLastError():
+        failures.append(f"rank {rank}: a volume composited by depth gave '{by_depth.GetLastError()}', not the error")
+    failures = comm.gather(failures, root=0)
+    failures = comm.bcast([f for part in failures for f in part] if rank == 0 else None, root=0)
     if rank == 0:
         for failure in failures:
             print("check_parallel_volume: error: " + failure, file=sys.stderr)
