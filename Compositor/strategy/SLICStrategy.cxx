@@ -291,7 +291,7 @@ void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std
   const auto skip = [](size_t, size_t, const uint8_t*, const float*) {};
   for (size_t peer = 0; peer < slots.size(); ++peer)
   {
-    const uint8_t* cursor = buffer.data() + (offsets.empty() ? 0 : offsets[peer]);
+    const uint8_t* cursor = buffer.data() + offsets[peer];
     const uint8_t* end = cursor + received[peer];
     for (const Slot& slot : slots[peer])
     {

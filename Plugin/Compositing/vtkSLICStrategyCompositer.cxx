@@ -14,6 +14,7 @@
 #include <array>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace
@@ -26,6 +27,7 @@ enum Problem
   NoRenderer,
   MissingDepth,
   VolumeWithoutDepth,
+  BadOption,
   ProblemCount
 };
 
@@ -41,6 +43,7 @@ const char* describe(Problem problem)
     case VolumeWithoutDepth:
       return "the image has colour where it has no depth, as a volume does: nearest-depth compositing would "
              "drop it; turn OrderedCompositing on, with SetRenderer and SetLocalBounds";
+    case BadOption: return "an option of the compositer is out of range (radix-k's RadixK must be at least 2)";
     case ProblemCount: break;
   }
   return "unknown problem";
@@ -118,9 +121,9 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
     this->Controller ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator()) : nullptr;
   if (!mpi)
   {
-    if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+    if (!this->Controller || this->Controller->GetNumberOfProcesses() > 1)
     {
-      this->LastError = "SLIC compositers need a vtkMPIController";
+      this->LastError = "SLIC compositers need a vtkMPIController (SetController, or the global controller)";
       vtkErrorMacro(<< this->LastError);
     }
     return; // one process: its image is already the final one
@@ -132,14 +135,23 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
     in.Strategy.reset();
   }
   slic::Communicator& comm = *in.Communicator;
+  bool badOption = false;
   if (!in.Strategy || in.StrategyTime < this->GetMTime())
   {
     slic::StrategyOptions options;
     options.activePixels = this->ActivePixelEncoding;
     options.radixK = this->GetRadixK();
     options.assignment = this->GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
-    in.Strategy = slic::createStrategy(this->Algorithm, comm, options);
-    in.StrategyTime = this->GetMTime();
+    try
+    {
+      in.Strategy = slic::createStrategy(this->Algorithm, comm, options);
+      in.StrategyTime = this->GetMTime();
+    }
+    catch (const std::invalid_argument&)
+    {
+      in.Strategy.reset();
+      badOption = true;
+    }
   }
 
   // Local checks, then one allreduce so that every rank fails together or not at all.
@@ -179,6 +191,7 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
   {
     problems[VolumeWithoutDepth] = mark;
   }
+  problems[BadOption] = badOption ? mark : 0;
   comm.allReduceMax(problems.data(), ProblemCount);
 
   // Every rank's bounds, in every mode, so that the collectives match even when ranks disagree

@@ -22,6 +22,14 @@ foreach(ranks 3 4)
     ENVIRONMENT "${python_path}")
 endforeach()
 
+foreach(ranks 1 2 3 4)
+  add_test(NAME python.CompositerErrors.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_compositer_errors.py)
+  set_tests_properties(python.CompositerErrors.np${ranks} PROPERTIES LABELS python TIMEOUT 300 PROCESSORS 2
+    ENVIRONMENT "${python_path}")
+endforeach()
+
 add_test(NAME python.import COMMAND ${python} -c "import slic; slic.vtkSLICCompositer(); print('import slic: ok')")
 set_tests_properties(python.import PROPERTIES LABELS python ENVIRONMENT "${python_path}")
 

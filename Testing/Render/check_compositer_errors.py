@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""The VTK compositers' own checks and their z-buffer drop-in use, without rendering.
+
+Under mpiexec: every rank makes a synthetic RGBA image with depth. Bad calls (an out-of-range
+option, an array of the wrong kind, ordered compositing without a renderer) must fail on every
+rank with the same message and leave pBuf untouched; the valid call after them must give, on rank
+0, the nearest-depth merge that numpy computes from every rank's image.
+"""
+import sys
+
+import numpy
+from mpi4py import MPI
+
+import slic
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray
+from vtkmodules.vtkParallelMPI import vtkMPIController
+
+WIDTH, HEIGHT = 37, 23
+
+
+def synthetic(rank):
+    """Rank r draws a disc of its own colour at its own depths; the rest is background."""
+    y, x = numpy.mgrid[0:HEIGHT, 0:WIDTH]
+    inside = (x - 8 - 5 * rank) ** 2 + (y - 11) ** 2 < 60
+    color = numpy.zeros((HEIGHT * WIDTH, 4), numpy.uint8)
+    color[inside.ravel()] = (40 * rank + 20, 200 - 30 * rank, 90, 255)
+    depth = numpy.ones(HEIGHT * WIDTH, numpy.float32)
+    depth[inside.ravel()] = (0.3 + 0.05 * rank + 0.001 * x.ravel()[inside.ravel()]).astype(numpy.float32)
+    return color, depth
+
+
+def arrays(color, depth):
+    pbuf = numpy_to_vtk(color, deep=True, array_type=None)
+    zbuf = numpy_to_vtk(depth, deep=True)
+    return pbuf, zbuf
+
+
+def main():
+    comm = MPI.COMM_WORLD
+    rank, ranks = comm.Get_rank(), comm.Get_size()
+    controller = vtkMPIController()
+    controller.Initialize()  # not the global controller: each compositer is given it
+    failures = []
+    color, depth = synthetic(rank)
+
+    def expect_error(name, compositer, pbuf, zbuf, text):
+        before = vtk_to_numpy(pbuf).copy()
+        compositer.SetGlobalWarningDisplay(0)
+        compositer.CompositeBuffer(pbuf, zbuf, vtkUnsignedCharArray(), vtkFloatArray())
+        error = compositer.GetLastError()
+        if text not in error:
+            failures.append(f"rank {rank}, {name}: expected '{text}', got '{error}'")
+        if not numpy.array_equal(before, vtk_to_numpy(pbuf)):
+            failures.append(f"rank {rank}, {name}: the failed call changed pBuf")
+        messages = comm.allgather(error)
+        if len(set(messages)) != 1:
+            failures.append(f"{name}: ranks report different errors: {messages}")
+
+    radix = slic.vtkRadixKCompositer()
+    radix.SetController(controller)
+    radix.SetRadixK(1)
+    expect_error("RadixK 1", radix, *arrays(color, depth), "RadixK must be at least 2")
+    two = numpy_to_vtk(color[:, :2].copy(), deep=True)
+    by_components = slic.vtkSLICCompositer()
+    by_components.SetController(controller)
+    expect_error("two components", by_components, two, numpy_to_vtk(depth, deep=True), "RGBA")
+    expect_error("no controller", slic.vtkBinarySwapCompositer(), *arrays(color, depth), "need a vtkMPIController")
+    ordered = slic.vtkDirectSendCompositer()
+    ordered.SetController(controller)
+    ordered.OrderedCompositingOn()
+    expect_error("ordered without a renderer", ordered, *arrays(color, depth), "needs SetRenderer")
+
+    everyone = comm.gather((color, depth), root=0)
+    for name in ["vtkSLICCompositer", "vtkDirectSendCompositer", "vtkBinarySwapCompositer", "vtkRadixKCompositer"]:
+        compositer = getattr(slic, name)()
+        compositer.SetController(controller)
+        radix_after_error = name == "vtkRadixKCompositer"
+        if radix_after_error:
+            radix.SetRadixK(3)
+            compositer = radix  # the one that failed before must work now
+        pbuf, zbuf = arrays(color, depth)
+        compositer.CompositeBuffer(pbuf, zbuf, vtkUnsignedCharArray(), vtkFloatArray())
+        if compositer.GetLastError():
+            failures.append(f"rank {rank}, {name}: {compositer.GetLastError()}")
+        if rank == 0 and not compositer.GetLastError():
+            depths = numpy.stack([d for _, d in everyone])
+            colors = numpy.stack([c for c, _ in everyone])
+            nearest = depths.argmin(axis=0)
+            expected_color = colors[nearest, numpy.arange(depths.shape[1])]
+            if not numpy.array_equal(vtk_to_numpy(pbuf), expected_color):
+                failures.append(f"{name}: the composited colour is not the nearest-depth merge")
+            if not numpy.array_equal(vtk_to_numpy(zbuf), depths.min(axis=0)):
+                failures.append(f"{name}: the composited depth is not the nearest depth")
+            if ranks > 1 and compositer.GetBytesIntoHost() == 0:
+                failures.append(f"{name}: no bytes reached the host")
+
+    failures = [f for part in comm.allgather(failures) for f in part]
+    if rank == 0:
+        for failure in failures:
+            print("check_compositer_errors: error: " + failure, file=sys.stderr)
+        if not failures:
+            print(f"{ranks} ranks: errors agreed on every rank, z-buffer merges exact")
+    controller.Finalize(1)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
