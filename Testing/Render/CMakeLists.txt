@@ -47,10 +47,12 @@ foreach(algorithm slic direct-send binary-swap radix-k)
     ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:")
 endforeach()
 
-# slic-bench on the real volume must at least run: a tiny smoke run, not timed.
-add_test(NAME render.slic-bench.ct.smoke
-  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench> --scene ct
-          --algorithm slic,direct-send,binary-swap,radix-k --rle both --size 96x64 --views 2 --frames 1
-          --data ${CMAKE_BINARY_DIR}/Data)
-set_tests_properties(render.slic-bench.ct.smoke PROPERTIES LABELS render TIMEOUT 300 PROCESSORS 2
-  FAIL_REGULAR_EXPRESSION "error:")
+# slic-bench on the real volumes must at least run: tiny smoke runs, not timed.
+foreach(scene ct mri)
+  add_test(NAME render.slic-bench.${scene}.smoke
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench> --scene ${scene}
+            --algorithm slic,direct-send,binary-swap,radix-k --rle both --size 96x64 --views 2 --frames 1
+            --data ${CMAKE_BINARY_DIR}/Data)
+  set_tests_properties(render.slic-bench.${scene}.smoke PROPERTIES LABELS render TIMEOUT 300 PROCESSORS 2
+    FAIL_REGULAR_EXPRESSION "error:")
+endforeach()
