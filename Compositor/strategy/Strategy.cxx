@@ -21,7 +21,12 @@ const Statistics& Strategy::composite(const FrameDescription& frame, const Const
   const double validated = communicator_.now();
   statistics_.seconds.validate = validated - start;
   compositeFrame(prepared_, local, result, statistics_);
-  statistics_.traffic = communicator_.traffic();
+  // What the communicator counted, plus what a strategy that talks MPI by other means reported.
+  const TrafficCounters& counted = communicator_.traffic();
+  statistics_.traffic.bytesSent += counted.bytesSent;
+  statistics_.traffic.messagesSent += counted.messagesSent;
+  statistics_.traffic.bytesReceived += counted.bytesReceived;
+  statistics_.traffic.messagesReceived += counted.messagesReceived;
   statistics_.seconds.total = communicator_.now() - start;
   return statistics_;
 }

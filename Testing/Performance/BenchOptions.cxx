@@ -44,7 +44,8 @@ bool parseSize(const std::string& text, int& width, int& height)
 
 const char* usage()
 {
-  return "usage: slic-bench [--algorithm slic,direct-send,binary-swap,radix-k,reference] [--size WxH]\n"
+  return "usage: slic-bench [--algorithm slic,direct-send,binary-swap,radix-k,reference,icet-bswap,icet-radixk,\n"
+         "                               icet-radixkr,icet-tree,icet-automatic] [--size WxH]\n"
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"

@@ -7,6 +7,13 @@ if(SLIC_ENABLE_VTK)
   target_link_libraries(slic-bench PRIVATE VTK::IOImage VTK::IOXML VTK::CommonDataModel VTK::ImagingCore
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
   vtk_module_autoinit(TARGETS slic-bench MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+  # IceT as ParaView ships it, through its public API; its targets do not carry the headers.
+  find_path(SLIC_ICET_INCLUDE_DIR IceT.h REQUIRED
+    HINTS /usr/include/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/vtkicet/src/include)
+  target_include_directories(slic-bench PRIVATE ${SLIC_ICET_INCLUDE_DIR})
+  target_sources(slic-bench PRIVATE IceTStrategy.cxx)
+  target_compile_definitions(slic-bench PRIVATE SLIC_BENCH_ICET=1)
+  target_link_libraries(slic-bench PRIVATE ParaView::vtkIceTCore ParaView::vtkIceTMPI)
 endif()
 
 add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx)
@@ -18,7 +25,7 @@ target_link_libraries(slic-soak PRIVATE slic_testing)
 # The benchmarks must at least run: a tiny smoke run of each, not timed.
 add_test(NAME mpi.slic-bench.smoke
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
-          --algorithm slic,reference --size 64x48 --views 2 --frames 2 --format rgba32f
+          --algorithm slic,reference --rle both --size 64x48 --views 2 --frames 2 --format rgba32f
           --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv)
 set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
@@ -30,3 +37,11 @@ add_test(NAME mpi.slic-soak.smoke
           --frames 200 --size 48 --pool 8)
 set_tests_properties(mpi.slic-soak.smoke PROPERTIES LABELS "mpi;soak" TIMEOUT 600 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
+if(SLIC_ENABLE_VTK)
+  add_test(NAME mpi.slic-bench.icet.smoke
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
+            --algorithm slic,icet-bswap,icet-radixk,icet-radixkr,icet-tree,icet-automatic --size 64x48 --views 2
+            --frames 1)
+  set_tests_properties(mpi.slic-bench.icet.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
+    FAIL_REGULAR_EXPRESSION "error:")
+endif()

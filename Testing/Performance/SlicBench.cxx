@@ -10,6 +10,9 @@
 #include "PNGOutput.h"
 #include "VolumeScene.h"
 #endif
+#ifdef SLIC_BENCH_ICET
+#include "IceTStrategy.h"
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -75,10 +78,15 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const char* policy = config.name != "slic" ? ""
     : config.options.assignment == AssignmentRule::HostAware ? "host-aware"
                                                               : "paper";
-  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6g\n",
-    config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width, frame.height, toString(format), view, m.seconds, m.scheduleSeconds,
-    (unsigned long long)s.bytesSentTotal, (unsigned long long)s.bytesSentMaxRank,
-    (unsigned long long)s.bytesIntoHost, (unsigned long long)s.messagesTotal, (unsigned long long)s.messagesMaxRank,
+  // IceT reports only the bytes each rank sent: its messages and bytes into the host stay empty.
+  const bool iceT = config.name.rfind("icet-", 0) == 0;
+  const std::string intoHost = iceT ? "" : std::to_string(s.bytesIntoHost);
+  const std::string messagesTotal = iceT ? "" : std::to_string(s.messagesTotal);
+  const std::string messagesMaxRank = iceT ? "" : std::to_string(s.messagesMaxRank);
+  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g\n",
+    config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
+    frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
+    (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
     m.maxAbsError);
 }
@@ -101,10 +109,26 @@ void printSummary(const BenchOptions& options, int ranks, const std::vector<test
     const std::string name = config.label();
     const Totals& t = totals.at(name);
     const double n = std::max(t.views, 1);
-    std::printf("%-24s %12.5f %14.0f %14.0f %14.3f %14.3f %10.3g\n", name.c_str(), t.seconds / n, t.bytesSent / n,
-      t.bytesIntoHost / n, t.frameBound > 0 ? t.bytesSent / t.frameBound : 0.0,
-      t.hostBound > 0 ? t.bytesIntoHost / t.hostBound : 0.0, t.worstError);
+    char intoHost[32] = "n/a", hostRatio[32] = "n/a"; // IceT does not say what entered the host
+    if (config.name.rfind("icet-", 0) != 0)
+    {
+      std::snprintf(intoHost, sizeof(intoHost), "%.0f", t.bytesIntoHost / n);
+      std::snprintf(hostRatio, sizeof(hostRatio), "%.3f", t.hostBound > 0 ? t.bytesIntoHost / t.hostBound : 0.0);
+    }
+    std::printf("%-24s %12.5f %14.0f %14s %14.3f %14s %10.3g\n", name.c_str(), t.seconds / n, t.bytesSent / n,
+      intoHost, t.frameBound > 0 ? t.bytesSent / t.frameBound : 0.0, hostRatio, t.worstError);
   }
+}
+
+std::unique_ptr<Strategy> makeStrategy(const testing::StrategyConfig& config, Communicator& comm)
+{
+#ifdef SLIC_BENCH_ICET
+  if (auto iceT = createIceTStrategy(config.name, comm))
+  {
+    return iceT;
+  }
+#endif
+  return createStrategy(config.name, comm, config.options);
 }
 
 // Each algorithm with each encoding asked for; slic also with each assignment policy. The
@@ -114,9 +138,9 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
   std::vector<testing::StrategyConfig> configs;
   for (const std::string& name : options.algorithms)
   {
-    if (name == "reference")
+    if (name == "reference" || name.rfind("icet-", 0) == 0)
     {
-      configs.push_back({ name, {} });
+      configs.push_back({ name, {} }); // no options: IceT always sends sparse images
       continue;
     }
     const std::vector<std::string> policies = name == "slic" ? options.policies : std::vector<std::string>{ "paper" };
@@ -199,7 +223,7 @@ int run(Communicator& comm, const BenchOptions& options)
   std::vector<std::unique_ptr<Strategy>> strategies;
   for (const testing::StrategyConfig& config : configs)
   {
-    strategies.push_back(createStrategy(config.name, comm, config.options));
+    strategies.push_back(makeStrategy(config, comm));
     if (!strategies.back())
     {
       if (isHost)
