@@ -55,29 +55,8 @@ void ScheduleBuilder::build(const std::vector<Footprint>& footprints, int32_t lo
   {
     rows = footprints[localRank].rows();
   }
-  // Footprints in the order their rows begin: the sweep down the rows takes each in when its
-  // first row comes and drops it after its last, so a row looks only at the footprints on it.
-  byFirstRow_.clear();
-  for (int32_t rank = 0; rank < int32_t(footprints.size()); ++rank)
-  {
-    if (!footprints[rank].isEmpty())
-    {
-      byFirstRow_.push_back(rank);
-    }
-  }
-  std::sort(byFirstRow_.begin(), byFirstRow_.end(),
-    [&](int32_t a, int32_t b) { return footprints[a].rows().begin < footprints[b].rows().begin; });
-  onRow_.clear();
-  size_t nextToEnter = 0;
   for (int32_t y = rows.begin; y < rows.end; ++y)
   {
-    for (; nextToEnter < byFirstRow_.size() && footprints[byFirstRow_[nextToEnter]].rows().begin <= y; ++nextToEnter)
-    {
-      onRow_.push_back(byFirstRow_[nextToEnter]);
-    }
-    onRow_.erase(std::remove_if(onRow_.begin(), onRow_.end(),
-                   [&](int32_t rank) { return footprints[rank].rows().end <= y; }),
-      onRow_.end());
     RowInterval window{ std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max() };
     if (localRank != AllRanks)
     {
@@ -95,15 +74,15 @@ void ScheduleBuilder::buildRow(const std::vector<Footprint>& footprints, int32_t
   const AssignmentPolicy& policy, Schedule& schedule)
 {
   events_.clear();
-  for (const int32_t rank : onRow_)
+  for (size_t rank = 0; rank < footprints.size(); ++rank)
   {
     const RowInterval row = footprints[rank].row(y);
     const int32_t x0 = std::max(row.x0, window.x0);
     const int32_t x1 = std::min(row.x1, window.x1);
     if (x0 < x1)
     {
-      events_.push_back(packEvent(x0, rank, true));
-      events_.push_back(packEvent(x1, rank, false));
+      events_.push_back(packEvent(x0, static_cast<int32_t>(rank), true));
+      events_.push_back(packEvent(x1, static_cast<int32_t>(rank), false));
     }
   }
   std::sort(events_.begin(), events_.end());

@@ -49,10 +49,8 @@ private:
   void buildRow(const std::vector<Footprint>& footprints, int32_t y, RowInterval window,
     const AssignmentPolicy& policy, Schedule& schedule);
 
-  std::vector<uint64_t> events_;     // scratch, reused
-  std::vector<int32_t> active_;      // scratch, reused
-  std::vector<int32_t> byFirstRow_;  // scratch: non-empty footprints by their first row
-  std::vector<int32_t> onRow_;       // scratch: footprints with the current row
+  std::vector<uint64_t> events_; // scratch, reused
+  std::vector<int32_t> active_;  // scratch, reused
 };
 
 } // namespace slic
