@@ -6,6 +6,7 @@
 #include "strategy/Strategy.h"
 
 #include <cstring>
+#include <memory>
 #include <string>
 
 namespace slic::testing
@@ -51,6 +52,30 @@ struct SceneFrame
       " " + toString(frame.mode) + " host " + std::to_string(frame.hostRank);
   }
 };
+
+// Every strategy configuration, made on comm; the reference too when asked for.
+struct Candidate
+{
+  StrategyConfig config;
+  std::unique_ptr<Strategy> strategy;
+};
+
+constexpr bool WithReference = true;
+
+inline std::vector<Candidate> makeCandidates(Communicator& comm, bool withReference = false)
+{
+  std::vector<Candidate> candidates;
+  for (StrategyConfig& config : allStrategyConfigs())
+  {
+    auto strategy = createStrategy(config.name, comm, config.options);
+    candidates.push_back({ std::move(config), std::move(strategy) });
+  }
+  if (withReference)
+  {
+    candidates.push_back({ { "reference", {} }, createStrategy("reference", comm) });
+  }
+  return candidates;
+}
 
 inline bool sameDepth(const ConstImageView& a, const ConstImageView& b)
 {

@@ -86,29 +86,12 @@ std::vector<BadCase> badCases()
   };
 }
 
-struct Candidate
-{
-  StrategyConfig config;
-  std::unique_ptr<Strategy> strategy;
-};
-
-std::vector<Candidate> everyStrategy(Communicator& comm)
-{
-  std::vector<Candidate> candidates;
-  for (StrategyConfig& config : allStrategyConfigs())
-  {
-    auto strategy = createStrategy(config.name, comm, config.options);
-    candidates.push_back({ std::move(config), std::move(strategy) });
-  }
-  candidates.push_back({ { "reference", {} }, createStrategy("reference", comm) });
-  return candidates;
-}
 } // namespace
 
 TEST(BadInput, EveryRankRaisesTheSameErrorAndTheNextFrameWorks)
 {
   Communicator comm(MPI_COMM_WORLD);
-  std::vector<Candidate> candidates = everyStrategy(comm);
+  std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
   SceneFrame scene(comm, Width, Height, PixelFormat::RGBA32F, 1, 0, 0);
   Image expected = scene.result;
   createStrategy("reference", comm)->composite(scene.frame, scene.local.view(), expected.view());
@@ -151,7 +134,7 @@ TEST(BadInput, EveryRankRaisesTheSameErrorAndTheNextFrameWorks)
 TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)
 {
   Communicator comm(MPI_COMM_WORLD);
-  std::vector<Candidate> candidates = everyStrategy(comm);
+  std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
   for (const CompositeMode mode : { CompositeMode::Over, CompositeMode::ZBuffer })
   {
     // Every rank but the host holds nothing in over mode; in z-buffer mode all blocks overlap.
@@ -183,7 +166,7 @@ TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)
 TEST(BadInput, InvalidPixelsAreCountedWithTheFirstPosition)
 {
   Communicator comm(MPI_COMM_WORLD);
-  std::vector<Candidate> candidates = everyStrategy(comm);
+  std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
   SceneFrame scene(comm, Width, Height, PixelFormat::RGBA32F, 2, 0, 0);
   const int spoiler = comm.size() - 1;
   int64_t first = -1;

@@ -39,22 +39,6 @@ bool anyVisible(const ConstImageView& image)
   return false;
 }
 
-struct Candidate
-{
-  StrategyConfig config;
-  std::unique_ptr<Strategy> strategy;
-};
-
-std::vector<Candidate> makeCandidates(Communicator& comm)
-{
-  std::vector<Candidate> candidates;
-  for (StrategyConfig& config : allStrategyConfigs())
-  {
-    auto strategy = createStrategy(config.name, comm, config.options);
-    candidates.push_back({ std::move(config), std::move(strategy) });
-  }
-  return candidates;
-}
 
 // RGBA8 channels that differ by more than one level.
 double fractionBeyondOneLevel(const ConstImageView& a, const ConstImageView& b)
