@@ -11,6 +11,15 @@ void blendOverRGBA8(const uint8_t* front, const uint8_t* back, uint8_t* out, siz
 {
   for (size_t i = 0; i < count; ++i, front += 4, back += 4, out += 4)
   {
+    // Transparent black in front leaves the back, an opaque front hides it: both exactly what the
+    // rounding below gives, and common (air and bone) in volume renders.
+    uint32_t frontWord;
+    std::memcpy(&frontWord, front, 4);
+    if (frontWord == 0 || front[3] == 255)
+    {
+      std::memmove(out, frontWord == 0 ? back : front, 4);
+      continue;
+    }
     const uint32_t transmit = 255u - front[3];
     uint8_t result[4];
     for (int c = 0; c < 4; ++c)

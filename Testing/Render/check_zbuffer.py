@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Z-buffer regression: an opaque scene through vtkCompositedSynchronizedRenderers, unchanged,
-with each SLIC compositer set by SetCompositer. Under mpiexec and an X server.
+"""Z-buffer regression: an opaque scene through vtkCompositedSynchronizedRenderers and through
+vtkCompositeRenderManager, both unchanged, with each SLIC compositer set by SetCompositer. Under
+mpiexec and an X server.
 
 Every rank extracts its block of the CT volume and contours the bone (an opaque isosurface that
 writes depth). Rank 0 drives the synchronized render windows; each render composites by depth
@@ -22,7 +23,7 @@ from vtkmodules.vtkCommonCore import vtkUnsignedCharArray  # noqa: E402
 from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D  # noqa: E402
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer  # noqa: E402
 from vtkmodules.vtkRenderingParallel import (vtkCompositedSynchronizedRenderers,  # noqa: E402
-                                             vtkSynchronizedRenderWindows)
+                                             vtkCompositeRenderManager, vtkSynchronizedRenderWindows)
 
 # slic+bounds also knows the renderer and each rank's bounds, so its footprints prune; the others
 # are dropped in as vtkCompositedSynchronizedRenderers expects, knowing nothing of the scene.
@@ -52,6 +53,35 @@ def bone_scene(block, width, height):
     return window, renderer
 
 
+# The two ways VTK composites a parallel render window, each given our compositer unchanged.
+DRIVERS = ["vtkCompositedSynchronizedRenderers", "vtkCompositeRenderManager"]
+
+
+class Driver:
+    """Keeps a driver's objects alive; rank 0 stops the satellites, which serve until then."""
+
+    def __init__(self, objects, stop, serve):
+        self.objects, self.stop, self.serve = objects, stop, serve
+
+
+def drive(driver, identifier, window, renderer, compositer, controller):
+    if driver == "vtkCompositeRenderManager":
+        manager = vtkCompositeRenderManager()
+        manager.SetRenderWindow(window)
+        manager.SetController(controller)
+        manager.SetCompositer(compositer)
+        return Driver([manager], manager.StopServices, manager.StartServices)
+    windows = vtkSynchronizedRenderWindows()
+    windows.SetRenderWindow(window)
+    windows.SetParallelController(controller)
+    windows.SetIdentifier(identifier)
+    synchronized = vtkCompositedSynchronizedRenderers()
+    synchronized.SetRenderer(renderer)
+    synchronized.SetParallelController(controller)
+    synchronized.SetCompositer(compositer)
+    return Driver([windows, synchronized], controller.TriggerBreakRMIs, controller.ProcessRMIs)
+
+
 def capture(window, width, height):
     rgba = vtkUnsignedCharArray()
     window.GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, rgba)
@@ -71,37 +101,32 @@ def main():
     failures = []
     results = {}
     for index, algorithm in enumerate(ALGORITHMS):
-        window, renderer = bone_scene(block, width, height)
-        compositer = pv.COMPOSITERS[algorithm.split("+")[0]]()
-        compositer.SetController(controller)
-        if algorithm.endswith("+bounds"):
-            compositer.SetRenderer(renderer)
-            compositer.SetLocalBounds(*block.bounds())
-        windows = vtkSynchronizedRenderWindows()
-        windows.SetRenderWindow(window)
-        windows.SetParallelController(controller)
-        windows.SetIdentifier(400 + index)
-        synchronized = vtkCompositedSynchronizedRenderers()
-        synchronized.SetRenderer(renderer)
-        synchronized.SetParallelController(controller)
-        synchronized.SetCompositer(compositer)
-        if rank == 0:
-            pv.place_camera(renderer, block.whole.GetBounds(), 1)
-            window.Render()
-            results[algorithm] = capture(window, width, height)
-            if compositer.GetLastError():
-                failures.append(f"{algorithm}: {compositer.GetLastError()}")
-            print(f"{algorithm}: {compositer.GetBytesSentTotal()} bytes sent, {compositer.GetBytesIntoHost()} "
-                  f"into the host", flush=True)
-            controller.TriggerBreakRMIs()
-        else:
-            controller.ProcessRMIs()
-        comm.Barrier()
+        for driver in DRIVERS:
+            window, renderer = bone_scene(block, width, height)
+            compositer = pv.COMPOSITERS[algorithm.split("+")[0]]()
+            compositer.SetController(controller)
+            if algorithm.endswith("+bounds"):
+                compositer.SetRenderer(renderer)
+                compositer.SetLocalBounds(*block.bounds())
+            label = f"{algorithm} in {driver}"
+            keep = drive(driver, 400 + index, window, renderer, compositer, controller)
+            if rank == 0:
+                pv.place_camera(renderer, block.whole.GetBounds(), 1)
+                window.Render()
+                results[label] = capture(window, width, height)
+                if compositer.GetLastError():
+                    failures.append(f"{label}: {compositer.GetLastError()}")
+                print(f"{label}: {compositer.GetBytesSentTotal()} bytes sent, {compositer.GetBytesIntoHost()} "
+                      f"into the host", flush=True)
+                keep.stop()
+            else:
+                keep.serve()
+            comm.Barrier()
 
     if rank == 0:
         baseline = os.path.join(args.baselines, f"ct-bone-np{ranks}.png")
         if args.generate:
-            pv.write_png_rgb(results["slic"], width, height, baseline)
+            pv.write_png_rgb(results["slic in " + DRIVERS[0]], width, height, baseline)
             print(f"wrote {baseline}")
         else:
             serial = pv.BlockRenderer(path, "ct", 0, 1, width, height)
