@@ -50,7 +50,11 @@ void BinarySwapStrategy::compositeFrame(
   exchange_.begin(frame, local, activePixels_, statistics);
   fold(frame, whole, statistics);
   exchangeRadixRounds(exchange_, participants_, halvings_, whole, FirstRoundTag, round_, statistics);
-  owned_.assign(size_t(ranks), Piece{});
+  owned_.resize(size_t(ranks));
+  for (Piece& piece : owned_)
+  {
+    piece.clear(); // folded ranks own nothing; clearing keeps the capacity for the next frame
+  }
   for (size_t j = 0; j < participants_.size(); ++j)
   {
     owned_[size_t(participants_[j])].assign(1, radixPiece(whole, halvings_, int(j)));

@@ -227,13 +227,13 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     copyRange(source, codec_.layout(), range, result);
   }
   comm.waitAll(receives_);
-  Statistics unused;
   for (size_t rank = 0; rank < owned.size(); ++rank)
   {
     if (int(rank) != host)
     {
+      // As a first contributor each piece is copied, not blended: no blended pixels are counted.
       const uint8_t* wire = receiveBuffer_.data() + receiveOffset_[rank];
-      accumulateWire(codec_, wire, wire + received_[rank], owned[rank], result, true, unused);
+      accumulateWire(codec_, wire, wire + received_[rank], owned[rank], result, true, statistics);
     }
   }
   statistics.seconds.collect += comm.now() - start;
