@@ -9,7 +9,7 @@ vtk_module_scan(
   ENABLE_TESTS OFF)
 vtk_module_build(
   MODULES ${slic_modules}
-  PACKAGE SLIC
+  PACKAGE SLICCompositing
   LIBRARY_DESTINATION lib
   HEADERS_DESTINATION include/slic
   VERSION ${PROJECT_VERSION})
@@ -37,3 +37,18 @@ add_custom_command(OUTPUT ${data_stamps}
   DEPENDS ${PROJECT_SOURCE_DIR}/Data/extract.py
   COMMENT "Extracting the CT and MRI volumes")
 add_custom_target(slic-data ALL DEPENDS ${data_stamps})
+
+# The ParaView plugin SLIC (SLICRenderView), into build/lib/paraview-5.11/plugins/SLIC/SLIC.so,
+# and <prefix>/lib/paraview-5.11/plugins/SLIC/ when installed (Documentation/ParaView.md).
+paraview_plugin_scan(
+  PLUGIN_FILES ${CMAKE_CURRENT_SOURCE_DIR}/ParaView/paraview.plugin
+  PROVIDES_PLUGINS slic_plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+paraview_plugin_build(
+  PLUGINS ${slic_plugins}
+  RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY_DESTINATION lib
+  LIBRARY_SUBDIRECTORY paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins
+  PLUGINS_FILE_NAME slic.plugins.xml
+  INSTALL_HEADERS OFF)

@@ -1,0 +1,52 @@
+/**
+ * @class   vtkSLICCompositingInformation
+ * @brief   The last composited frame's statistics of a vtkSLICRenderView, from the server's root.
+ *
+ * vtkSMSLICRenderViewProxy gathers it from the root rank of the server, where the host rank
+ * composited, so that a client reads the frame the server's ranks composited rather than its
+ * own view's zeros.
+ */
+#ifndef vtkSLICCompositingInformation_h
+#define vtkSLICCompositingInformation_h
+
+#include "SLICRenderViewModule.h" // for the export macro
+#include "vtkPVInformation.h"
+
+#include <string> // for the error text
+
+class SLICRENDERVIEW_EXPORT vtkSLICCompositingInformation : public vtkPVInformation
+{
+public:
+  static vtkSLICCompositingInformation* New();
+  vtkTypeMacro(vtkSLICCompositingInformation, vtkPVInformation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Reads the statistics of a vtkSLICRenderView; anything else leaves them zero.
+   */
+  void CopyFromObject(vtkObject* view) override;
+  void CopyToStream(vtkClientServerStream* stream) override;
+  void CopyFromStream(const vtkClientServerStream* stream) override;
+
+  vtkGetMacro(CompositeTime, double);
+  vtkGetMacro(BytesSent, vtkIdType);
+  vtkGetMacro(BytesIntoHost, vtkIdType);
+  vtkGetMacro(CompositesInParallel, int);
+  const char* GetCompositingError() const { return this->CompositingError.c_str(); }
+
+protected:
+  vtkSLICCompositingInformation();
+  ~vtkSLICCompositingInformation() override = default;
+
+private:
+  vtkSLICCompositingInformation(const vtkSLICCompositingInformation&) = delete;
+  void operator=(const vtkSLICCompositingInformation&) = delete;
+
+  double CompositeTime = 0;
+  vtkIdType BytesSent = 0;
+  vtkIdType BytesIntoHost = 0;
+  int CompositesInParallel = 0;
+  std::string CompositingError;
+};
+
+#endif

@@ -1,0 +1,194 @@
+#include "vtkSLICRenderView.h"
+
+#include "vtkBinarySwapCompositer.h"
+#include "vtkBoundingBox.h"
+#include "vtkCompositedSynchronizedRenderers.h"
+#include "vtkDirectSendCompositer.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVRenderViewDataDeliveryManager.h"
+#include "vtkPVRenderViewSettings.h"
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkRadixKCompositer.h"
+#include "vtkSLICCompositer.h"
+
+namespace
+{
+// vtkPVSynchronizedRenderer reads DisableIceT from the settings singleton while vtkPVRenderView's
+// constructor builds it, and only then chooses vtkCompositedSynchronizedRenderers over IceT. The
+// setting is on exactly while one SLIC view is constructed, so other views keep IceT.
+class IceTDisabledWhileAlive
+{
+public:
+  IceTDisabledWhileAlive()
+    : Settings(vtkPVRenderViewSettings::GetInstance())
+    , WasDisabled(Settings->GetDisableIceT())
+  {
+    this->Settings->SetDisableIceT(true);
+  }
+  ~IceTDisabledWhileAlive() { this->Settings->SetDisableIceT(this->WasDisabled); }
+  IceTDisabledWhileAlive(const IceTDisabledWhileAlive&) = delete;
+  IceTDisabledWhileAlive& operator=(const IceTDisabledWhileAlive&) = delete;
+
+private:
+  vtkPVRenderViewSettings* Settings;
+  bool WasDisabled;
+};
+
+vtkSmartPointer<vtkSLICStrategyCompositer> newCompositer(int algorithm)
+{
+  switch (algorithm)
+  {
+    case vtkSLICRenderView::BINARY_SWAP:
+      return vtkSmartPointer<vtkBinarySwapCompositer>::New();
+    case vtkSLICRenderView::DIRECT_SEND:
+      return vtkSmartPointer<vtkDirectSendCompositer>::New();
+    case vtkSLICRenderView::RADIX_K:
+      return vtkSmartPointer<vtkRadixKCompositer>::New();
+    default:
+      return vtkSmartPointer<vtkSLICCompositer>::New();
+  }
+}
+
+const char* algorithmName(int algorithm)
+{
+  switch (algorithm)
+  {
+    case vtkSLICRenderView::SLIC: return "SLIC";
+    case vtkSLICRenderView::BINARY_SWAP: return "BinarySwap";
+    case vtkSLICRenderView::DIRECT_SEND: return "DirectSend";
+    case vtkSLICRenderView::RADIX_K: return "RadixK";
+    default: return nullptr;
+  }
+}
+}
+
+vtkSLICRenderView* vtkSLICRenderView::New()
+{
+  IceTDisabledWhileAlive noIceT;
+  auto* view = new vtkSLICRenderView;
+  view->InitializeObjectBase();
+  return view;
+}
+
+vtkSLICRenderView::vtkSLICRenderView()
+{
+  this->InstallCompositer();
+  vtkSynchronizedRenderers* parallel = this->SynchronizedRenderers->GetParallelSynchronizer();
+  if (parallel && !this->GetParallelCompositing())
+  {
+    vtkErrorMacro("SLICRenderView expected a vtkCompositedSynchronizedRenderers but ParaView made a "
+      << parallel->GetClassName() << "; this rank will not composite with SLIC");
+  }
+}
+
+vtkSLICRenderView::~vtkSLICRenderView() = default;
+
+vtkCompositedSynchronizedRenderers* vtkSLICRenderView::GetParallelCompositing()
+{
+  return vtkCompositedSynchronizedRenderers::SafeDownCast(
+    this->SynchronizedRenderers->GetParallelSynchronizer());
+}
+
+bool vtkSLICRenderView::GetCompositesInParallel()
+{
+  return this->GetParallelCompositing() != nullptr;
+}
+
+void vtkSLICRenderView::InstallCompositer()
+{
+  this->Compositer = newCompositer(this->CompositingAlgorithm);
+  this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
+  if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
+  {
+    compositing->SetCompositer(this->Compositer);
+  }
+}
+
+void vtkSLICRenderView::SetCompositingAlgorithm(int algorithm)
+{
+  if (!algorithmName(algorithm))
+  {
+    // Properties reach every process with the same value, so every rank refuses it alike.
+    vtkErrorMacro("CompositingAlgorithm " << algorithm << " is not one of SLIC (0), BinarySwap (1), "
+                                                        "DirectSend (2), RadixK (3); unchanged");
+    return;
+  }
+  if (algorithm != this->CompositingAlgorithm)
+  {
+    this->CompositingAlgorithm = algorithm;
+    this->InstallCompositer();
+    this->Modified();
+  }
+}
+
+void vtkSLICRenderView::SetActivePixelEncoding(bool encode)
+{
+  if (encode != this->ActivePixelEncoding)
+  {
+    this->ActivePixelEncoding = encode;
+    this->Compositer->SetActivePixelEncoding(encode);
+    this->Modified();
+  }
+}
+
+void vtkSLICRenderView::AboutToRenderOnLocalProcess(bool interactive)
+{
+  this->Superclass::AboutToRenderOnLocalProcess(interactive);
+  if (!this->GetParallelCompositing())
+  {
+    return;
+  }
+  const bool ordered = this->GetUseOrderedCompositing();
+  this->Compositer->SetOrderedCompositing(ordered);
+  this->Compositer->SetRenderer(this->GetRenderer());
+  this->SetCompositerBounds(ordered);
+}
+
+// Ordered compositing needs each rank's region of space: ParaView's cuts, one per rank, the same
+// boxes IceT orders by. A rank without a cut holds no data. Opaque geometry is composited by
+// depth with every rank covering the whole image, since nothing bounds what it drew.
+void vtkSLICRenderView::SetCompositerBounds(bool ordered)
+{
+  double bounds[6] = { 1, -1, 1, -1, 1, -1 };
+  auto* delivery = vtkPVRenderViewDataDeliveryManager::SafeDownCast(this->GetDeliveryManager());
+  vtkMultiProcessController* controller = this->GetParallelCompositing()->GetParallelController();
+  if (ordered && delivery && controller)
+  {
+    const std::vector<vtkBoundingBox>& cuts = delivery->GetCuts();
+    const size_t rank = size_t(controller->GetLocalProcessId());
+    if (rank < cuts.size() && cuts[rank].IsValid())
+    {
+      cuts[rank].GetBounds(bounds);
+    }
+  }
+  this->Compositer->SetLocalBounds(bounds);
+}
+
+double vtkSLICRenderView::GetLastCompositeTime()
+{
+  return this->Compositer->GetCompositeTime();
+}
+
+vtkIdType vtkSLICRenderView::GetLastBytesSent()
+{
+  return vtkIdType(this->Compositer->GetBytesSentTotal());
+}
+
+vtkIdType vtkSLICRenderView::GetLastBytesIntoHost()
+{
+  return vtkIdType(this->Compositer->GetBytesIntoHost());
+}
+
+const char* vtkSLICRenderView::GetLastCompositingError()
+{
+  return this->Compositer->GetLastError();
+}
+
+void vtkSLICRenderView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CompositingAlgorithm: " << algorithmName(this->CompositingAlgorithm) << "\n";
+  os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
+  os << indent << "CompositesInParallel: " << this->GetCompositesInParallel() << "\n";
+}

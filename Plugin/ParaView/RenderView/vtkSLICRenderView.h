@@ -1,0 +1,94 @@
+/**
+ * @class   vtkSLICRenderView
+ * @brief   ParaView's render view, with its parallel images composited by SLIC's strategies.
+ *
+ * A vtkPVRenderView whose parallel synchronizer is a vtkCompositedSynchronizedRenderers driving
+ * one of the SLIC::Compositing compositers instead of IceT. Opaque scenes composite by depth;
+ * when the view needs ordered compositing (volumes, translucency) the compositer blends in
+ * visibility order, using this rank's cut from the view's data delivery manager as its bounds.
+ *
+ * On one rank, and on the client, there is nothing to composite: the view renders as
+ * vtkPVRenderView does and the statistics stay zero.
+ *
+ * The server-manager proxy is SLICRenderView (Plugin/ParaView/SLICRenderView.xml).
+ */
+#ifndef vtkSLICRenderView_h
+#define vtkSLICRenderView_h
+
+#include "SLICRenderViewModule.h" // for the export macro
+#include "vtkPVRenderView.h"
+#include "vtkSmartPointer.h" // for the compositer
+
+class vtkCompositedSynchronizedRenderers;
+class vtkSLICStrategyCompositer;
+
+class SLICRENDERVIEW_EXPORT vtkSLICRenderView : public vtkPVRenderView
+{
+public:
+  static vtkSLICRenderView* New();
+  vtkTypeMacro(vtkSLICRenderView, vtkPVRenderView);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum CompositingAlgorithms
+  {
+    SLIC = 0,
+    BINARY_SWAP = 1,
+    DIRECT_SEND = 2,
+    RADIX_K = 3
+  };
+
+  ///@{
+  /**
+   * The compositing strategy, one of CompositingAlgorithms. Default SLIC. Any other value is
+   * refused with an error and leaves the algorithm unchanged.
+   */
+  void SetCompositingAlgorithm(int algorithm);
+  vtkGetMacro(CompositingAlgorithm, int);
+  ///@}
+
+  ///@{
+  /**
+   * Send only non-background pixels, run-length encoded, as IceT always does. Default on.
+   */
+  void SetActivePixelEncoding(bool encode);
+  vtkGetMacro(ActivePixelEncoding, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The last frame this view composited: its compositing time (the slowest rank's, seconds),
+   * the bytes all ranks sent, the bytes that entered the host, and the compositer's error (empty
+   * after a success). Zero, and empty, before the first composited frame.
+   */
+  double GetLastCompositeTime();
+  vtkIdType GetLastBytesSent();
+  vtkIdType GetLastBytesIntoHost();
+  const char* GetLastCompositingError();
+  ///@}
+
+  /**
+   * Whether this process composites with SLIC: true on every rendering rank of a parallel
+   * server or pvbatch, false on the client and on one rank.
+   */
+  bool GetCompositesInParallel();
+
+protected:
+  vtkSLICRenderView();
+  ~vtkSLICRenderView() override;
+
+  void AboutToRenderOnLocalProcess(bool interactive) override;
+
+private:
+  vtkSLICRenderView(const vtkSLICRenderView&) = delete;
+  void operator=(const vtkSLICRenderView&) = delete;
+
+  vtkCompositedSynchronizedRenderers* GetParallelCompositing();
+  void InstallCompositer();
+  void SetCompositerBounds(bool ordered);
+
+  int CompositingAlgorithm = SLIC;
+  bool ActivePixelEncoding = true;
+  vtkSmartPointer<vtkSLICStrategyCompositer> Compositer;
+};
+
+#endif

@@ -1,0 +1,30 @@
+#include "vtkSMSLICRenderViewProxy.h"
+
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVSession.h"
+#include "vtkSLICCompositingInformation.h"
+#include "vtkSMPropertyHelper.h"
+
+vtkStandardNewMacro(vtkSMSLICRenderViewProxy);
+
+void vtkSMSLICRenderViewProxy::UpdatePropertyInformationInternal(vtkSMProperty* property)
+{
+  this->Superclass::UpdatePropertyInformationInternal(property);
+  if (!this->ObjectsCreated)
+  {
+    return;
+  }
+  vtkNew<vtkSLICCompositingInformation> statistics;
+  this->GatherInformation(statistics, vtkPVSession::RENDER_SERVER);
+  vtkSMPropertyHelper(this, "LastCompositeTime").Set(statistics->GetCompositeTime());
+  vtkSMPropertyHelper(this, "LastBytesSent").Set(statistics->GetBytesSent());
+  vtkSMPropertyHelper(this, "LastBytesIntoHost").Set(statistics->GetBytesIntoHost());
+  vtkSMPropertyHelper(this, "CompositesInParallel").Set(statistics->GetCompositesInParallel());
+  vtkSMPropertyHelper(this, "LastCompositingError").Set(statistics->GetCompositingError());
+}
+
+void vtkSMSLICRenderViewProxy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

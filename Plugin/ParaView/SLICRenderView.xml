@@ -1,0 +1,92 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="views">
+    <SLICRenderViewProxy name="SLICRenderView"
+                         class="vtkSLICRenderView"
+                         label="SLIC Render View"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="views"
+                         base_proxyname="RenderView">
+      <Documentation short_help="A render view composited by SLIC instead of IceT.">
+        ParaView's render view, whose parallel images are composited by Scheduled Linear Image
+        Compositing (or one of the textbook algorithms beside it) instead of IceT. Volumes and
+        translucent geometry are blended in visibility order, opaque geometry by depth.
+      </Documentation>
+
+      <IntVectorProperty name="CompositingAlgorithm"
+                         command="SetCompositingAlgorithm"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="SLIC" />
+          <Entry value="1" text="BinarySwap" />
+          <Entry value="2" text="DirectSend" />
+          <Entry value="3" text="RadixK" />
+        </EnumerationDomain>
+        <Documentation>
+          The compositing strategy: SLIC (scheduled spans, the default), BinarySwap (folding for
+          any rank count), DirectSend, or RadixK (k = 8).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ActivePixelEncoding"
+                         command="SetActivePixelEncoding"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Send only non-background pixels, run-length encoded.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="LastCompositeTime"
+                            command="GetLastCompositeTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the last composited frame took on its slowest rank.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IdTypeVectorProperty name="LastBytesSent"
+                            command="GetLastBytesSent"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Bytes all ranks sent to composite the last frame.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <IdTypeVectorProperty name="LastBytesIntoHost"
+                            command="GetLastBytesIntoHost"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Bytes that entered the host rank (rank 0) in the last composited frame.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <StringVectorProperty name="LastCompositingError"
+                            command="GetLastCompositingError"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          The last frame's compositing error, the same on every rank; empty after a success.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="CompositesInParallel"
+                         command="GetCompositesInParallel"
+                         information_only="1"
+                            panel_visibility="advanced">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          1 where the server's ranks composite with SLIC, 0 on one rank.
+        </Documentation>
+      </IntVectorProperty>
+    </SLICRenderViewProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,26 @@
+# The ParaView plugin (label paraview): SLICRenderView in pvbatch against RenderView (IceT) and
+# baselines, and in client-server mode through pvserver, under the X server ./slic test starts.
+find_program(SLIC_PVBATCH pvbatch REQUIRED)
+find_program(SLIC_PVSERVER pvserver REQUIRED)
+find_program(SLIC_PVPYTHON pvpython REQUIRED)
+set(plugin ${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/SLIC/SLIC.so)
+set(ct ${CMAKE_BINARY_DIR}/Data/ct.vti)
+set(baselines ${PROJECT_SOURCE_DIR}/Data/Baseline)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+foreach(ranks 3 4)
+  add_test(NAME paraview.pvbatch.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${SLIC_PVBATCH}
+            --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_pvbatch.py --plugin ${plugin}
+            --data ${ct} --baselines ${baselines} --out ${out}/pvbatch-np${ranks})
+  set_tests_properties(paraview.pvbatch.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "all checks passed")
+endforeach()
+
+foreach(ranks 1 4)
+  add_test(NAME paraview.client_server.np${ranks}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server.py --ranks ${ranks}
+            --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
+            --plugin ${plugin} --data ${ct} --baselines ${baselines} --out ${out}/client-server-np${ranks})
+  set_tests_properties(paraview.client_server.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2)
+endforeach()

@@ -1,0 +1,116 @@
+"""SLICRenderView in client-server mode: pvserver on N ranks and a pvpython client.
+
+    python3 check_client_server.py --ranks N --mpiexec MPIEXEC --pvserver PVSERVER \
+        --pvpython PVPYTHON --plugin SLIC.so --data ct.vti --baselines DIR --out DIR
+
+Starts pvserver under mpiexec on a free local port, runs the client (client_server_client.py)
+against it, and then expects the server to exit cleanly: ParaView closes the connection when the
+client process ends, and the server exits with it. Every wait is bounded; on any failure the
+server's whole process group is killed, so no rank is left behind.
+"""
+import argparse
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+STARTUP_SECONDS = 120
+CLIENT_SECONDS = 300
+SHUTDOWN_SECONDS = 60
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.bind(("localhost", 0))
+        return probe.getsockname()[1]
+
+
+class ServerOutput(threading.Thread):
+    """Echoes the server's output and notes when it accepts connections. A thread, because a
+    buffered pipe defeats select()."""
+
+    def __init__(self, server):
+        super().__init__(daemon=True)
+        self.server = server
+        self.accepting = threading.Event()
+
+    def run(self):
+        for line in self.server.stdout:
+            print("pvserver:", line.rstrip(), flush=True)
+            if "Accepting connection" in line:
+                self.accepting.set()
+
+
+def start_server(args, port):
+    command = [args.mpiexec, "-n", str(args.ranks), "--oversubscribe", args.pvserver,
+               f"--server-port={port}", "--force-offscreen-rendering"]
+    print("starting:", " ".join(command), flush=True)
+    return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def wait_until_accepting(server, output):
+    deadline = time.monotonic() + STARTUP_SECONDS
+    while time.monotonic() < deadline and server.poll() is None:
+        if output.accepting.wait(timeout=1.0):
+            return True
+    return False
+
+
+def run_client(args, port):
+    command = [args.pvpython, os.path.join(HERE, "client_server_client.py"), "--port", str(port),
+               "--ranks", str(args.ranks), "--plugin", args.plugin, "--data", args.data,
+               "--baselines", args.baselines, "--out", args.out]
+    print("client:", " ".join(command), flush=True)
+    try:
+        return subprocess.run(command, timeout=CLIENT_SECONDS).returncode
+    except subprocess.TimeoutExpired:
+        print(f"FAILED: the client did not finish within {CLIENT_SECONDS} s", flush=True)
+        return None
+
+
+def wait_for_exit(server):
+    try:
+        return server.wait(timeout=SHUTDOWN_SECONDS)
+    except subprocess.TimeoutExpired:
+        return None
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    for name in ("mpiexec", "pvserver", "pvpython", "plugin", "data", "baselines", "out"):
+        parser.add_argument("--" + name, required=True)
+    parser.add_argument("--ranks", type=int, required=True)
+    args = parser.parse_args()
+    port = free_port()
+    server = start_server(args, port)
+    output = ServerOutput(server)
+    output.start()
+    failures = []
+    try:
+        if not wait_until_accepting(server, output):
+            failures.append(f"pvserver accepts connections on port {port} within {STARTUP_SECONDS} s")
+        else:
+            status = run_client(args, port)
+            if status != 0:
+                failures.append(f"the client's checks (status {status})")
+            code = wait_for_exit(server)
+            if code != 0:
+                failures.append(f"pvserver exits cleanly within {SHUTDOWN_SECONDS} s of the client (status {code})")
+    finally:
+        if server.poll() is None:
+            os.killpg(server.pid, signal.SIGKILL)
+            server.wait()
+        output.join(timeout=10)
+    for failure in failures:
+        print("FAILED:", failure, flush=True)
+    print("client-server: " + ("all checks passed" if not failures else f"{len(failures)} failure(s)"), flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,96 @@
+"""SLICRenderView in pvbatch against ParaView's RenderView (IceT) and a baseline.
+
+    mpiexec -n N pvbatch --force-offscreen-rendering check_pvbatch.py --plugin SLIC.so \
+        --data ct.vti --baselines DIR --out DIR [--make-baseline]
+
+The CT volume (ordered compositing) in SLICRenderView with each algorithm, with and without
+active-pixel encoding, must match the same scene in RenderView and the baseline
+pv-ct-np<N>.png; the opaque bone isosurface (z-buffer compositing) must match RenderView. The
+view's statistics must show a composited frame on every run.
+"""
+import argparse
+import os
+import shutil
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pv_scene  # noqa: E402
+from paraview import simple  # noqa: E402
+from paraview.modules.vtkRemotingCore import vtkProcessModule  # noqa: E402
+
+
+def render(kind, reader, show, path, configure=lambda view: None):
+    view = pv_scene.new_view(kind)
+    configure(view)
+    show(view, reader)
+    pv_scene.place_camera(view, reader)
+    pv_scene.save(view, path)
+    return view
+
+
+def check_statistics(checks, view, what, ranks):
+    stats = pv_scene.statistics(view)
+    checks.expect(stats["error"] == "", f"{what}: no compositing error ({stats['error']!r})")
+    checks.expect(stats["parallel"] == 1, f"{what}: the view composites in parallel")
+    checks.expect(stats["bytes"] > 0 and stats["into_host"] > 0 and stats["time"] > 0,
+                  f"{what}: {stats['bytes']} bytes sent, {stats['into_host']} into the host on {ranks} ranks"
+                  f" in {stats['time']:.4f} s")
+    return stats
+
+
+def check_volume(checks, reader, args, ranks):
+    icet = render("RenderView", reader, pv_scene.show_volume, os.path.join(args.out, f"icet-ct-np{ranks}.png"))
+    simple.Delete(icet)
+    baseline = os.path.join(args.baselines, f"pv-ct-np{ranks}.png")
+    view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"))
+    bytes_sent = {}
+    for algorithm in pv_scene.ALGORITHMS:
+        for encoding in (1, 0):
+            what = f"volume, {algorithm}, encoding {encoding}, {ranks} ranks"
+            view.CompositingAlgorithm = algorithm
+            view.ActivePixelEncoding = encoding
+            path = pv_scene.save(view, os.path.join(args.out, f"slic-ct-np{ranks}-{algorithm}-rle{encoding}.png"))
+            if args.make_baseline and algorithm == "SLIC" and encoding == 1:
+                shutil.copyfile(path, baseline)
+            checks.same_image(path, os.path.join(args.out, f"icet-ct-np{ranks}.png"), what + " against RenderView")
+            checks.same_image(path, baseline, what + " against the baseline")
+            bytes_sent[(algorithm, encoding)] = check_statistics(checks, view, what, ranks)["bytes"]
+    # Bytes are reported, not asserted: which algorithm sends least depends on the view and the rank count.
+    print("bytes sent (encoded, dense):", ", ".join(
+        f"{a} {bytes_sent[(a, 1)]}, {bytes_sent[(a, 0)]}" for a in pv_scene.ALGORITHMS), flush=True)
+    simple.Delete(view)
+
+
+def check_opaque(checks, reader, args, ranks):
+    icet_path = os.path.join(args.out, f"icet-bone-np{ranks}.png")
+    simple.Delete(render("RenderView", reader, pv_scene.show_bone_surface, icet_path))
+    for algorithm in pv_scene.ALGORITHMS:
+        what = f"opaque isosurface, {algorithm}, {ranks} ranks"
+        path = os.path.join(args.out, f"slic-bone-np{ranks}-{algorithm}.png")
+        view = render("SLICRenderView", reader, pv_scene.show_bone_surface, path,
+                      lambda v: setattr(v, "CompositingAlgorithm", algorithm))
+        checks.same_image(path, icet_path, what + " against RenderView")
+        check_statistics(checks, view, what, ranks)
+        simple.Delete(view)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--data", required=True, help="ct.vti")
+    parser.add_argument("--baselines", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--make-baseline", action="store_true")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    simple.LoadPlugin(args.plugin, remote=False, ns=globals())
+    reader = pv_scene.open_ct(args.data)
+    checks = pv_scene.Checks()
+    check_volume(checks, reader, args, ranks)
+    check_opaque(checks, reader, args, ranks)
+    checks.finish()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,118 @@
+"""The CT scenes the ParaView tests render, identically in SLICRenderView and RenderView.
+
+Imported by the pvbatch and pvpython test scripts; needs paraview.simple, so it runs inside
+ParaView's own Python.
+"""
+import math
+import os
+import sys
+
+from paraview import simple
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Render"))
+import image_difference  # noqa: E402
+
+SIZE = [320, 320]
+ALGORITHMS = ["SLIC", "BinarySwap", "DirectSend", "RadixK"]
+
+# Soft tissue faint, bone bright: the transfer function of Documentation/Examples/parallel_volume.py.
+CT_POINTS = [(-1024, (0, 0, 0), 0.0), (-300, (0.55, 0.25, 0.15), 0.0), (100, (0.88, 0.60, 0.50), 0.08),
+             (400, (1.0, 0.95, 0.85), 0.4), (2986, (1.0, 1.0, 1.0), 0.9)]
+
+
+def open_ct(path):
+    reader = simple.XMLImageDataReader(FileName=[path])
+    reader.PointArrayStatus = ["density"]
+    reader.UpdatePipeline()
+    return reader
+
+
+def new_view(kind):
+    view = simple.CreateView(kind)
+    view.ViewSize = SIZE
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.32, 0.34, 0.43]
+    return view
+
+
+def show_volume(view, reader):
+    display = simple.Show(reader, view)
+    display.Representation = "Volume"
+    simple.ColorBy(display, ("POINTS", "density"))
+    color = simple.GetColorTransferFunction("density")
+    color.RGBPoints = [v for value, rgb, _ in CT_POINTS for v in (value, *rgb)]
+    opacity = simple.GetOpacityTransferFunction("density")
+    opacity.Points = [v for value, _, alpha in CT_POINTS for v in (value, alpha, 0.5, 0.0)]
+    return display
+
+
+def show_bone_surface(view, reader):
+    """An opaque isosurface: no ordered compositing, so the view composites by depth."""
+    contour = simple.Contour(Input=reader, ContourBy=["POINTS", "density"], Isosurfaces=[400.0])
+    display = simple.Show(contour, view)
+    display.Representation = "Surface"
+    simple.ColorBy(display, None)
+    display.DiffuseColor = [0.95, 0.9, 0.8]
+    return display
+
+
+def place_camera(view, reader):
+    """An oblique view, so that the ranks' blocks overlap on screen."""
+    bounds = reader.GetDataInformation().GetBounds()
+    center = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
+    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
+    a, e = math.radians(30), math.radians(20)
+    direction = (math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e))
+    distance = radius / math.sin(math.radians(15))
+    view.CameraFocalPoint = center
+    view.CameraPosition = [center[i] + distance * direction[i] for i in range(3)]
+    view.CameraViewUp = [0, 0, 1]
+    view.CameraViewAngle = 30
+    view.CameraParallelProjection = 0
+
+
+def save(view, path):
+    simple.Render(view)
+    simple.SaveScreenshot(path, view, ImageResolution=SIZE)
+    return path
+
+
+def statistics(view):
+    """The SLIC view's information properties, fetched from the server's root."""
+    view.UpdatePropertyInformation()
+    return {
+        "time": view.GetPropertyValue("LastCompositeTime"),
+        "bytes": view.GetPropertyValue("LastBytesSent"),
+        "into_host": view.GetPropertyValue("LastBytesIntoHost"),
+        "error": view.GetPropertyValue("LastCompositingError"),
+        "parallel": view.GetPropertyValue("CompositesInParallel"),
+    }
+
+
+class Checks:
+    """Collects failures, so that one run reports every difference at once."""
+
+    def __init__(self):
+        self.failures = []
+
+    def expect(self, ok, message):
+        print(("ok: " if ok else "FAILED: ") + message, flush=True)
+        if not ok:
+            self.failures.append(message)
+
+    def same_image(self, result, reference, what, mean=0.5, beyond=0.002):
+        if not os.path.exists(reference):
+            self.expect(False, f"{what}: no reference image {reference}")
+            return
+        difference, share = image_difference.difference(image_difference.load_png(result),
+                                                        image_difference.load_png(reference))
+        self.expect(difference <= mean and share <= beyond,
+                    f"{what}: mean difference {difference:.3f} (at most {mean}), "
+                    f"{100 * share:.3f}% of pixels beyond 16 levels (at most {100 * beyond:.1f}%)")
+
+    def finish(self):
+        """Raises on any failure. pvbatch must not call sys.exit: it would skip MPI_Finalize, and
+        mpiexec would report the run as failed whatever its status."""
+        if self.failures:
+            raise RuntimeError(f"{len(self.failures)} check(s) failed: " + "; ".join(self.failures))
+        print("all checks passed", flush=True)
