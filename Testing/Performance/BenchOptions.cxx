@@ -49,7 +49,7 @@ const char* usage()
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
-         "                  [--csv PATH] [--png-dir DIR]\n"
+         "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M]\n";
 }
 
@@ -73,6 +73,11 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
         : value == "both"                   ? std::vector<bool>{ false, true }
                                             : std::vector<bool>{ true };
       i += hasValue ? 1 : 0;
+      continue;
+    }
+    if (flag == "--prerender")
+    {
+      options.prerender = true;
       continue;
     }
     if (i + 1 >= argc)
@@ -146,6 +151,11 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     {
       options.pngDirectory = value;
     }
+    else if (flag == "--image-cache")
+    {
+      options.imageCache = value;
+      ok = !value.empty();
+    }
     else
     {
       error = "unknown option " + flag;
@@ -156,6 +166,11 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
       error = "bad value '" + value + "' for " + flag;
       return false;
     }
+  }
+  if (options.prerender && options.imageCache.empty())
+  {
+    error = "--prerender fills the image cache: it needs --image-cache DIR";
+    return false;
   }
   return true;
 }

@@ -27,6 +27,8 @@ struct BenchOptions
   std::string dataDirectory;   // of ct.vti and mri.vti; default the build's Data
   std::string csvPath;
   std::string pngDirectory;
+  std::string imageCache; // directory of pre-rendered views (ImageCache.h); empty: render each run
+  bool prerender = false; // only fill imageCache, composite nothing
 };
 
 // Returns false with a message in error when the arguments are bad; help sets wantsHelp.

@@ -1,4 +1,4 @@
-add_executable(slic-bench SlicBench.cxx BenchOptions.cxx LowerBounds.cxx)
+add_executable(slic-bench SlicBench.cxx BenchOptions.cxx LowerBounds.cxx ImageCache.cxx ViewSource.cxx)
 target_link_libraries(slic-bench PRIVATE slic_testing)
 if(SLIC_ENABLE_VTK)
   target_sources(slic-bench PRIVATE PNGOutput.cxx VolumeScene.cxx)
@@ -44,4 +44,13 @@ if(SLIC_ENABLE_VTK)
             --frames 1)
   set_tests_properties(mpi.slic-bench.icet.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
     FAIL_REGULAR_EXPRESSION "error:")
+endif()
+if(SLIC_ENABLE_VTK)
+  # The image cache: a run from a freshly filled cache composites exactly what a run that renders
+  # does, and a damaged cache stops every rank with an error (check_image_cache.py).
+  add_test(NAME render.slic-bench.image-cache
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_image_cache.py --bench $<TARGET_FILE:slic-bench>
+            --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
+            --work ${CMAKE_BINARY_DIR}/Testing/image-cache)
+  set_tests_properties(render.slic-bench.image-cache PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2)
 endif()

@@ -1,24 +1,21 @@
 // slic-bench: composites the same pre-rendered per-rank images with each algorithm, for a set of
 // views, and reports time, traffic and the lower bounds. Run under mpiexec.
 #include "BenchOptions.h"
+#include "ImageCache.h"
 #include "LowerBounds.h"
 #include "StrategyConfig.h"
-#include "SyntheticScene.h"
 #include "schedule/AssignmentPolicy.h"
 #include "strategy/Strategy.h"
+#include "ViewSource.h"
 #ifdef SLIC_BENCH_PNG
 #include "PNGOutput.h"
-#include "VolumeScene.h"
 #endif
 #ifdef SLIC_BENCH_ICET
 #include "IceTStrategy.h"
 #endif
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstdio>
-#include <fstream>
-#include <functional>
 #include <map>
 #include <memory>
 
@@ -34,7 +31,11 @@ struct Measurement
   double seconds = 0.0;         // median over frames of the max over ranks
   double scheduleSeconds = 0.0; // the same for the schedule phase
   FrameSummary summary;
+  // Besides the summary's, for the cluster model (cluster_model.py): the most any rank received.
+  uint64_t bytesReceivedMaxRank = 0;
+  uint64_t messagesReceivedMaxRank = 0;
   double maxAbsError = 0.0;
+  uint64_t resultChecksum = 0; // of the host's final image, colour and depth
 };
 
 double median(std::vector<double> values)
@@ -64,12 +65,18 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
   m.seconds = median(times);
   m.scheduleSeconds = median(scheduleTimes);
   m.summary = summarize(comm, strategy.statistics(), frame.hostRank);
+  const TrafficCounters& traffic = strategy.statistics().traffic;
+  uint64_t received[2] = { traffic.bytesReceived, traffic.messagesReceived };
+  comm.allReduceMax(received, 2);
+  m.bytesReceivedMaxRank = received[0];
+  m.messagesReceivedMaxRank = received[1];
   return m;
 }
 
 const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,view,time_s,schedule_s,bytes_sent_total,"
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
-                        "lower_bound_bytes,host_lower_bound_bytes,max_abs_error\n";
+                        "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
+                        "messages_received_max_rank,blended_pixels_max_rank,result_checksum\n";
 
 void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, const FrameDescription& frame,
   PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
@@ -78,17 +85,21 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const char* policy = config.name != "slic" ? ""
     : config.options.assignment == AssignmentRule::HostAware ? "host-aware"
                                                               : "paper";
-  // IceT reports only the bytes each rank sent: its messages and bytes into the host stay empty.
+  // IceT reports only the bytes each rank sent: what it received, its messages and blends stay empty.
   const bool iceT = config.name.rfind("icet-", 0) == 0;
   const std::string intoHost = iceT ? "" : std::to_string(s.bytesIntoHost);
   const std::string messagesTotal = iceT ? "" : std::to_string(s.messagesTotal);
   const std::string messagesMaxRank = iceT ? "" : std::to_string(s.messagesMaxRank);
-  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g\n",
+  const std::string bytesReceived = iceT ? "" : std::to_string(m.bytesReceivedMaxRank);
+  const std::string messagesReceived = iceT ? "" : std::to_string(m.messagesReceivedMaxRank);
+  const std::string blended = iceT ? "" : std::to_string(s.blendedPixelsMaxRank);
+  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx\n",
     config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
     frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
     (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
-    m.maxAbsError);
+    m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
+    (unsigned long long)m.resultChecksum);
 }
 
 struct Totals
@@ -159,65 +170,64 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
   return configs;
 }
 
-// Sets every rank's bounds, and renderView, which sets the camera of a view and renders this
-// rank's image for it. False, with a message from the host, when the scene cannot be had.
-bool prepareScene(Communicator& comm, const BenchOptions& options, FrameDescription& frame, Image& local,
-  std::function<void(int view)>& renderView)
+uint64_t imageChecksum(const ConstImageView& image)
 {
-  const auto directions = testing::sphereDirections(options.views);
-  if (options.scene == "boxes")
+  const uint64_t color = digestBytes(image.color, image.colorBytes);
+  return image.depth ? digestBytes(image.depth, image.depthCount * sizeof(float), color) : color;
+}
+
+FrameDescription frameOf(const BenchOptions& options)
+{
+  FrameDescription frame;
+  frame.width = options.width;
+  frame.height = options.height;
+  frame.hostRank = Host;
+  // VTK's GPU ray caster draws up to a pixel past a block's projected bounds (Design.md).
+  frame.marginPixels = options.margin >= 0 ? options.margin : options.scene == "boxes" ? 0 : 1;
+  frame.mode = options.mode;
+  return frame;
+}
+
+// --prerender: fills the image cache and composites nothing. Rendering a volume takes seconds per
+// view, so the host reports each view as it is done.
+int prerender(Communicator& comm, const BenchOptions& options)
+{
+  FrameDescription frame = frameOf(options);
+  Image local(options.format, options.width, options.height, options.mode == CompositeMode::ZBuffer);
+  ViewSource source(comm, options, frame.marginPixels);
+  const double start = comm.now();
+  int rendered = 0;
+  for (int view = 0; view < options.views; ++view)
   {
-    frame.bounds = testing::cubeBlocks(comm.size(), std::min(options.emptyRanks, comm.size() - 1));
-    renderView = [&comm, &frame, &local, &options, directions](int view)
+    ViewOrigin origin = ViewOrigin::Loaded;
+    if (!source.obtain(view, frame, local, origin))
     {
-      Box cube;
-      cube.min = Eigen::Vector3d::Zero();
-      cube.max = Eigen::Vector3d::Ones();
-      frame.viewProjection = testing::orbitCamera(cube, directions[size_t(view)], options.width, options.height);
-      testing::renderBlock(frame.bounds[comm.rank()], comm.rank(), frame.viewProjection, frame.mode, local);
-    };
-    return true;
-  }
-  std::string error = options.mode == CompositeMode::Over ? "" : "the ct and mri scenes are volumes: --mode over";
-#ifdef SLIC_BENCH_PNG
-  std::shared_ptr<VolumeScene> scene;
-  if (error.empty())
-  {
-    const char* environment = std::getenv("SLIC_DATA");
-    const std::string directory = !options.dataDirectory.empty() ? options.dataDirectory
-      : environment                                             ? environment
-                                                                : SLIC_DEFAULT_DATA_DIRECTORY;
-    const std::string path = directory + "/" + options.scene + ".vti";
-    try
-    {
-      scene = std::make_shared<VolumeScene>(path, options.scene, comm.rank(), comm.size(), options.width, options.height);
+      return 2;
     }
-    catch (const std::exception& failure)
+    rendered += origin == ViewOrigin::Loaded ? 0 : 1;
+    const double elapsed = comm.now() - start;
+    if (comm.rank() == Host)
     {
-      error = failure.what();
+      std::printf("[prerender] view %d/%d on %d ranks: %s; %.1f s so far, about %.0f s to go\n", view + 1,
+        options.views, comm.size(), origin == ViewOrigin::Loaded ? "already cached (checked)" : "rendered and cached",
+        elapsed, elapsed / (view + 1) * (options.views - view - 1));
+      std::fflush(stdout);
     }
   }
-  uint64_t failed = error.empty() ? 0 : 1;
-  comm.allReduceMax(&failed, 1);
-  if (failed == 0)
-  {
-    frame.bounds = scene->blocks();
-    renderView = [scene, &frame, &local, directions](int view)
-    { frame.viewProjection = scene->render(directions[size_t(view)], local); };
-    return true;
-  }
-#else
-  error = "this build has no VTK (SLIC_ENABLE_VTK is off), so no " + options.scene + " scene";
-#endif
   if (comm.rank() == Host)
   {
-    std::fprintf(stderr, "slic-bench: error: %s\n", error.empty() ? "another rank could not load the volume" : error.c_str());
+    std::printf("[prerender] %s: %d of %d view(s) rendered, %d already there, %d ranks\n", options.imageCache.c_str(),
+      rendered, options.views, options.views - rendered, comm.size());
   }
-  return false;
+  return 0;
 }
 
 int run(Communicator& comm, const BenchOptions& options)
 {
+  if (options.prerender)
+  {
+    return prerender(comm, options);
+  }
   const bool isHost = comm.rank() == Host;
   const std::vector<testing::StrategyConfig> configs = configsOf(options);
   std::vector<std::unique_ptr<Strategy>> strategies;
@@ -254,13 +264,7 @@ int run(Communicator& comm, const BenchOptions& options)
   }
 
   auto reference = createStrategy("reference", comm);
-  FrameDescription frame;
-  frame.width = options.width;
-  frame.height = options.height;
-  frame.hostRank = Host;
-  // VTK's GPU ray caster draws up to a pixel past a block's projected bounds (Design.md).
-  frame.marginPixels = options.margin >= 0 ? options.margin : options.scene == "boxes" ? 0 : 1;
-  frame.mode = options.mode;
+  FrameDescription frame = frameOf(options);
   const bool depth = options.mode == CompositeMode::ZBuffer;
   const size_t pixelBytes = wireBytesPerPixel(options.format, options.mode);
   Image local(options.format, options.width, options.height, depth);
@@ -270,16 +274,16 @@ int run(Communicator& comm, const BenchOptions& options)
     expected.resize(options.format, options.width, options.height, depth);
     result.resize(options.format, options.width, options.height, depth);
   }
-  std::function<void(int view)> renderView;
-  if (!prepareScene(comm, options, frame, local, renderView))
-  {
-    return 2;
-  }
+  ViewSource source(comm, options, frame.marginPixels);
   std::map<std::string, Totals> totals;
   FrameScheduler boundsScheduler;
   for (int view = 0; view < options.views; ++view)
   {
-    renderView(view);
+    ViewOrigin origin = ViewOrigin::Rendered;
+    if (!source.obtain(view, frame, local, origin)) // outside every timed frame
+    {
+      return 2;
+    }
     reference->composite(frame, local.view(), expected.view());
     LowerBounds bounds;
     if (isHost)
@@ -297,6 +301,7 @@ int run(Communicator& comm, const BenchOptions& options)
         continue;
       }
       m.maxAbsError = maxAbsDifference(result.view(), expected.view());
+      m.resultChecksum = imageChecksum(result.view());
       if (csv)
       {
         writeRow(csv, configs[a], comm.size(), frame, options.format, view, m, bounds);

@@ -5,6 +5,12 @@
 # (paper_figures.py). Root only (network namespaces). Progress is printed as it goes.
 #
 #   paper_study.sh BUILD OUT [--quick]
+#
+# The scene is the CT volume when BUILD/Data/ct.vti exists, xvfb-run is installed and the disk
+# holds the largest point's image cache; otherwise the boxes. VTK cannot render inside netemu's
+# namespaces (no X there), so for the CT each point is pre-rendered first, outside the network,
+# under xvfb-run with plain mpiexec at the same rank count (slic-bench --prerender), into an image
+# cache that the timed run inside the network only loads; the cache is removed after its point.
 set -euo pipefail
 build=$1 out=$2 quick=${3:-}
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -16,6 +22,38 @@ else
 fi
 algorithms=slic,direct-send,binary-swap,icet-bswap,icet-radixk,icet-radixkr,icet-tree,icet-automatic
 mkdir -p "$out"
+# Absolute, for the ranks netemu starts inside its namespaces.
+build="$(cd "$build" && pwd)" out="$(cd "$out" && pwd)"
+data="$build/Data"
+cache_root="$out/image-cache"
+
+# The CT if it can be had, else the boxes; says which, and why.
+choose_scene() {
+  local largest=$(( ${nodes[-1]} * views * ${sizes[-1]} * ${sizes[-1]} * 4 )) free
+  free=$(( $(df --output=avail -k "$out" | tail -1) * 1024 ))
+  if [ ! -f "$data/ct.vti" ]; then
+    scene=boxes why="no $data/ct.vti (./slic build extracts it)"
+  elif ! command -v xvfb-run > /dev/null; then
+    scene=boxes why="no xvfb-run to pre-render the CT with (apt-get install xvfb xauth)"
+  elif [ "$free" -lt "$largest" ]; then
+    scene=boxes why="the largest point's image cache needs $((largest >> 30)) GiB, $((free >> 30)) GiB free"
+  else
+    scene=ct why="pre-rendered per point under xvfb-run into $cache_root, loaded inside the network"
+  fi
+  echo "[paper] scene: $scene ($why)"
+}
+
+# Renders every rank's image of every view for one point, outside the network.
+prerender() {
+  local n=$1 size=$2
+  echo "[paper]   pre-rendering the CT on $n ranks at ${size}x${size}, $views views"
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 xvfb-run -a mpiexec -n "$n" --oversubscribe \
+    "$build/bin/slic-bench" --scene ct --data "$data" --size "${size}x${size}" --views "$views" --format rgba8 \
+    --image-cache "$cache_root/n$n-s$size" --prerender | sed 's/^/[paper]   /'
+}
+
+choose_scene
+scene_options=(--scene "$scene")
 "$netemu" down > /dev/null
 trap '"$netemu" down > /dev/null' EXIT
 "$netemu" up "${nodes[-1]}" 100mbit
@@ -23,10 +61,17 @@ runs=$(( ${#nodes[@]} * ${#sizes[@]} )) run=0
 for n in "${nodes[@]}"; do
   for size in "${sizes[@]}"; do
     run=$((run + 1))
-    echo "[paper] $run/$runs: $n nodes, ${size}x${size}, $views views"
-    "$netemu" run "$n" -- "$build/bin/slic-bench" --algorithm "$algorithms" --rle both --size "${size}x${size}" \
-      --views "$views" --frames "$frames" --format rgba8 --csv "$out/paper-n$n-s$size.csv" > "$out/paper-n$n-s$size.log"
+    echo "[paper] $run/$runs: $n nodes, ${size}x${size}, $views views, $scene"
+    if [ "$scene" = ct ]; then
+      prerender "$n" "$size"
+      scene_options=(--scene ct --data "$data" --image-cache "$cache_root/n$n-s$size")
+    fi
+    "$netemu" run "$n" -- "$build/bin/slic-bench" "${scene_options[@]}" --algorithm "$algorithms" --rle both \
+      --size "${size}x${size}" --views "$views" --frames "$frames" --format rgba8 \
+      --csv "$out/paper-n$n-s$size.csv" > "$out/paper-n$n-s$size.log"
     sed -n '/means over views/,$p' "$out/paper-n$n-s$size.log" | sed 's/^/[paper]   /'
+    rm -rf "$cache_root/n$n-s$size"
   done
 done
+echo "[paper] scene: $scene ($why)" > "$out/scene.txt"
 /usr/bin/python3 "$here/paper_figures.py" "$out"
