@@ -3,8 +3,10 @@
 
     paper_figures.py OUT
 
-Writes OUT/table1.md (SLIC's mean time per node count and size, beside the host-link floor) and
-OUT/figure7.png (time against nodes for each algorithm and size), figure8.png (the active-pixel
+Writes OUT/table1.md (SLIC's mean time per node count and size, beside the alpha-beta model's
+prediction from the run's counts and the host-link floor; cluster_model.py), OUT/model.md (every
+algorithm at the largest node count: measured, model, floor and their ratios), OUT/model.png
+(measured against predicted time against nodes) and OUT/figure7.png (time against nodes for each algorithm and size), figure8.png (the active-pixel
 variants), figure10.png (schedule time against nodes), figure11.png and figure12.png (spans per
 node and in total), and bytes.png (bytes sent against the lower bound).
 """
@@ -19,7 +21,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-GOODPUT = 11.9e6  # bytes/s into one node, measured on the emulated cluster (Benchmarks.md)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cluster_model  # noqa: E402
 
 
 def load(out):
@@ -44,14 +47,24 @@ def means(rows, value):
     return {key: {n: sum(v) / len(v) for n, v in per.items()} for key, per in sums.items()}
 
 
-def plot(path, series, ylabel, title, logy=True):
+def known(rows, value):
+    """The rows where value(row) is known, with it."""
+    return [(row, value(row)) for row in rows if value(row) is not None]
+
+
+def means_of_known(rows, value):
+    return means([row for row, _ in known(rows, value)], value)
+
+
+def plot(path, series, ylabel, title, logy=True, styles=None):
     sizes = sorted({size for _, size in series})
     figure, axes = plt.subplots(1, len(sizes), figsize=(4.5 * len(sizes), 4), squeeze=False)
     for axis, size in zip(axes[0], sizes):
         for (name, s), points in sorted(series.items()):
             if s == size:
                 nodes = sorted(points)
-                axis.plot(nodes, [points[n] for n in nodes], marker="o", label=name)
+                style = dict({"marker": "o"}, **(styles(name) if styles else {}))
+                axis.plot(nodes, [points[n] for n in nodes], label=name, **style)
         axis.set_title(f"{size}x{size}")
         axis.set_xlabel("nodes")
         axis.set_xscale("log", base=2)
@@ -84,16 +97,65 @@ def main(out):
          means([r for r in rows if r["algorithm"] != "reference"],
                lambda r: int(r["bytes_sent_total"]) / max(1, int(r["lower_bound_bytes"]))),
          "bytes sent / lower bound", "Bytes against the frame lower bound")
-    floors = means(slic, lambda r: int(r["bytes_into_host"]) / GOODPUT)
-    with open(os.path.join(out, "table1.md"), "w") as table:
-        sizes = sorted({s for _, s in times if _ == "slic"})
-        nodes = sorted({n for (name, _), per in times.items() if name == "slic" for n in per})
-        table.write("| nodes | " + " | ".join(f"{s}x{s}: time (floor) s" for s in sizes) + " |\n")
+    models = means_of_known(rows, cluster_model.predict_row)
+    floors = means_of_known(rows, cluster_model.host_link_floor)
+    plot_model(os.path.join(out, "model.png"), times, models)
+    write_table1(os.path.join(out, "table1.md"), times, models, floors)
+    write_model_table(os.path.join(out, "model.md"), times, models, floors)
+    print(f"[paper] figures, table1.md and model.md written under {out}")
+
+
+def cell(series, key, n, digits=3):
+    value = series.get(key, {}).get(n)
+    return "n/a" if value is None else f"{value:.{digits}f}"
+
+
+def write_table1(path, times, models, floors):
+    """SLIC's measured time per node count and size, with the model's and the floor's."""
+    sizes = sorted({s for name, s in times if name == "slic"})
+    nodes = sorted({n for (name, _), per in times.items() if name == "slic" for n in per})
+    with open(path, "w") as table:
+        table.write("| nodes | " + " | ".join(f"{s}x{s}: time / model / floor (s)" for s in sizes) + " |\n")
         table.write("| --- |" + " --- |" * len(sizes) + "\n")
         for n in nodes:
-            cells = [f"{times[('slic', s)][n]:.3f} ({floors[('slic', s)][n]:.3f})" for s in sizes]
+            cells = [" / ".join(cell(series, ("slic", s), n) for series in (times, models, floors)) for s in sizes]
             table.write(f"| {n} | " + " | ".join(cells) + " |\n")
-    print(f"[paper] figures and table1.md written under {out}")
+
+
+def write_model_table(path, times, models, floors):
+    """Every algorithm at the largest node count: the goal is measured and model within 1.15x of
+    the floor."""
+    largest = max(n for per in times.values() for n in per)
+    with open(path, "w") as table:
+        table.write(f"{largest} nodes; model: cluster_model.PAPER_CLUSTER = {cluster_model.PAPER_CLUSTER}\n\n")
+        table.write("| algorithm | size | measured (s) | model (s) | floor (s) | measured / floor | model / floor |\n")
+        table.write("| --- | --- | --- | --- | --- | --- | --- |\n")
+        for key in sorted(k for k, per in times.items() if largest in per):
+            floor = floors.get(key, {}).get(largest)
+            ratio = {name: "n/a" if floor is None or series.get(key, {}).get(largest) is None
+                     else f"{series[key][largest] / floor:.3f}" for name, series in (("t", times), ("m", models))}
+            table.write(f"| {key[0]} | {key[1]} | {cell(times, key, largest, 4)} | {cell(models, key, largest, 4)} | "
+                        f"{cell(floors, key, largest, 4)} | {ratio['t']} | {ratio['m']} |\n")
+
+
+def plot_model(path, times, models):
+    """Measured (solid) and predicted (dashed) time against nodes, for the algorithms the model
+    covers, dense SLIC and the baselines plus SLIC encoded."""
+    chosen = {"slic", "slic+rle", "direct-send", "binary-swap"}
+    series = {}
+    for key, per in times.items():
+        if key[0] in chosen and key in models:
+            series[(key[0] + " measured", key[1])] = per
+            series[(key[0] + " model", key[1])] = models[key]
+    plot(path, series, "frame time (s)", "Measured against the alpha-beta model of the paper's cluster",
+         styles=lambda name: model_style(name, sorted(chosen)))
+
+
+def model_style(name, algorithms):
+    """One colour per algorithm; the model's line dashed."""
+    algorithm, kind = name.rsplit(" ", 1)
+    style = {"color": f"C{algorithms.index(algorithm)}"}
+    return dict(style, linestyle="--", marker="x") if kind == "model" else style
 
 
 if __name__ == "__main__":
