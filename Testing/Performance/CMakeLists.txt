@@ -1,4 +1,4 @@
-add_executable(slic-bench SlicBench.cxx BenchOptions.cxx LowerBounds.cxx)
+add_executable(slic-bench SlicBench.cxx BenchOptions.cxx LowerBounds.cxx ImageCache.cxx ViewSource.cxx)
 target_link_libraries(slic-bench PRIVATE slic_testing)
 if(SLIC_ENABLE_VTK)
   target_sources(slic-bench PRIVATE PNGOutput.cxx VolumeScene.cxx)
@@ -45,3 +45,17 @@ if(SLIC_ENABLE_VTK)
   set_tests_properties(mpi.slic-bench.icet.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
     FAIL_REGULAR_EXPRESSION "error:")
 endif()
+if(SLIC_ENABLE_VTK)
+  # The image cache: a run from a freshly filled cache composites exactly what a run that renders
+  # does, and a damaged cache stops every rank with an error (check_image_cache.py).
+  add_test(NAME render.slic-bench.image-cache
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_image_cache.py --bench $<TARGET_FILE:slic-bench>
+            --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
+            --work ${CMAKE_BINARY_DIR}/Testing/image-cache)
+  set_tests_properties(render.slic-bench.image-cache PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2)
+endif()
+# The alpha-beta model of the paper's cluster against hand-computed predictions.
+add_test(NAME python.cluster_model
+  COMMAND /usr/bin/python3 -B -m unittest -v test_cluster_model
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.cluster_model PROPERTIES LABELS python TIMEOUT 60)
