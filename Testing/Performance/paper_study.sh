@@ -4,7 +4,10 @@
 # several node counts and image sizes. Writes one CSV per (nodes, size) under OUT and the figures
 # (paper_figures.py). Root only (network namespaces). Progress is printed as it goes.
 #
-#   paper_study.sh BUILD OUT [--quick]
+#   paper_study.sh BUILD OUT [--quick] [--nodes "N ..."] [--sizes "S ..."] [--views V] [--frames F]
+#
+# --quick is 2, 4 and 8 nodes at 256 to 1024, 6 views; the options after it narrow or change any
+# part of the study (the goals' points: --nodes "2 16 32" --sizes "1024 2048").
 #
 # The scene is the CT volume when BUILD/Data/ct.vti exists, xvfb-run is installed and the disk
 # holds the largest point's image cache; otherwise the boxes. VTK cannot render inside netemu's
@@ -12,14 +15,21 @@
 # under xvfb-run with plain mpiexec at the same rank count (slic-bench --prerender), into an image
 # cache that the timed run inside the network only loads; the cache is removed after its point.
 set -euo pipefail
-build=$1 out=$2 quick=${3:-}
+build=$1 out=$2
+shift 2
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 netemu="$here/netemu"
-if [ "$quick" = "--quick" ]; then
-  nodes=(2 4 8) sizes=(256 512 1024) views=6 frames=3
-else
-  nodes=(2 4 8 16 32 64) sizes=(256 512 1024 2048) views=36 frames=5
-fi
+nodes=(2 4 8 16 32 64) sizes=(256 512 1024 2048) views=36 frames=5
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) nodes=(2 4 8) sizes=(256 512 1024) views=6 frames=3; shift ;;
+    --nodes) read -r -a nodes <<< "$2"; shift 2 ;;
+    --sizes) read -r -a sizes <<< "$2"; shift 2 ;;
+    --views) views=$2; shift 2 ;;
+    --frames) frames=$2; shift 2 ;;
+    *) echo "paper_study.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
 algorithms=slic,direct-send,binary-swap,icet-bswap,icet-radixk,icet-radixkr,icet-tree,icet-automatic
 mkdir -p "$out"
 # Absolute, for the ranks netemu starts inside its namespaces.
