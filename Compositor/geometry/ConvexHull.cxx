@@ -14,15 +14,23 @@ double cross(const Point2& o, const Point2& a, const Point2& b)
 
 Polygon convexHull(std::vector<Point2> points)
 {
+  Polygon hull;
+  convexHull(points, hull);
+  return hull;
+}
+
+void convexHull(std::vector<Point2>& points, Polygon& hull)
+{
   std::sort(points.begin(), points.end(), [](const Point2& a, const Point2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() < 3)
   {
-    return points;
+    hull.assign(points.begin(), points.end());
+    return;
   }
-  Polygon hull(2 * points.size());
+  hull.resize(2 * points.size());
   size_t count = 0;
   for (const Point2& p : points)
   {
@@ -42,7 +50,6 @@ Polygon convexHull(std::vector<Point2> points)
     hull[count++] = points[i];
   }
   hull.resize(count - 1);
-  return hull;
 }
 
 } // namespace slic

@@ -12,5 +12,7 @@ using Polygon = std::vector<Point2>;
 
 // Andrew's monotone chain. Degenerate inputs give a segment (2 points), a point, or nothing.
 Polygon convexHull(std::vector<Point2> points);
+// The same into hull, sorting points in place: no allocation once hull has the capacity.
+void convexHull(std::vector<Point2>& points, Polygon& hull);
 
 } // namespace slic

@@ -36,6 +36,10 @@ public:
   void assign(const Polygon& hull);
   // The closed polygon's extent on the line y = yc; false when the line misses it.
   bool extentAt(double yc, double& xLeft, double& xRight) const;
+  // extentAt(y + 0.5) for rows [begin, end), bit for bit, into left[y - begin] and
+  // right[y - begin] (left > right where the line misses). Edge by edge rather than row by row:
+  // each edge visits only the rows it crosses, in a loop without branches.
+  void extentsOfRows(int32_t begin, int32_t end, std::vector<double>& left, std::vector<double>& right) const;
   double yMin() const { return yMin_; }
   double yMax() const { return yMax_; }
 
@@ -45,6 +49,7 @@ private:
     double yLow, yHigh, xLow, slope; // x = xLow + (yc - yLow) * slope; slope 0 and both ends for horizontal
     double xHigh;
   };
+  static void crossedRows(const Edge& edge, int32_t begin, int32_t end, int32_t& first, int32_t& last);
   std::vector<Edge> edges_;
   double yMin_ = 0.0, yMax_ = -1.0;
 };
@@ -66,13 +71,14 @@ public:
   int64_t pixelCount() const;
 
 private:
-  RowInterval coveredColumns(int32_t y, int width, int margin) const;
+  void coveredColumns(int32_t begin, int32_t end, int width, int margin, RowInterval* out);
   void trimEmptyRows();
 
   int32_t first_ = 0;
   std::vector<RowInterval> rows_;
   std::vector<RowInterval> undilated_; // scratch, reused
   HullEdges edges_;                    // scratch, reused
+  std::vector<double> left_, right_;   // scratch, reused: the hull's extent on each row
 };
 
 } // namespace slic

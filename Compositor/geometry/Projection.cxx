@@ -19,9 +19,16 @@ double nearDistance(const Eigen::Vector4d& clip)
 std::vector<Eigen::Vector4d> clipBoxToNearPlane(const Box& box, const Eigen::Matrix4d& viewProjection)
 {
   std::vector<Eigen::Vector4d> vertices;
+  clipBoxToNearPlane(box, viewProjection, vertices);
+  return vertices;
+}
+
+void clipBoxToNearPlane(const Box& box, const Eigen::Matrix4d& viewProjection, std::vector<Eigen::Vector4d>& vertices)
+{
+  vertices.clear();
   if (box.isEmpty())
   {
-    return vertices;
+    return;
   }
   Eigen::Vector4d corners[8];
   for (int i = 0; i < 8; ++i)
@@ -44,19 +51,28 @@ std::vector<Eigen::Vector4d> clipBoxToNearPlane(const Box& box, const Eigen::Mat
       vertices.push_back(a + t * (b - a));
     }
   }
-  return vertices;
 }
 
 Polygon projectBox(const Box& box, const Eigen::Matrix4d& viewProjection, int width, int height)
 {
-  std::vector<Point2> points;
-  for (const Eigen::Vector4d& clip : clipBoxToNearPlane(box, viewProjection))
+  ProjectionScratch scratch;
+  Polygon hull;
+  projectBox(box, viewProjection, width, height, scratch, hull);
+  return hull;
+}
+
+void projectBox(const Box& box, const Eigen::Matrix4d& viewProjection, int width, int height,
+  ProjectionScratch& scratch, Polygon& hull)
+{
+  clipBoxToNearPlane(box, viewProjection, scratch.clipped);
+  scratch.points.clear();
+  for (const Eigen::Vector4d& clip : scratch.clipped)
   {
     const double x = (clip.x() / clip.w() + 1.0) * 0.5 * width;
     const double y = (clip.y() / clip.w() + 1.0) * 0.5 * height;
-    points.emplace_back(x, y);
+    scratch.points.emplace_back(x, y);
   }
-  return convexHull(std::move(points));
+  convexHull(scratch.points, hull);
 }
 
 } // namespace slic

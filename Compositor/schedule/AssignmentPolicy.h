@@ -12,6 +12,10 @@ public:
   // cover holds span.coverCount >= 2 ranks, sorted. Must be a pure function of its arguments:
   // every rank evaluates it and all must agree.
   virtual int32_t assign(const Span& span, const int32_t* cover) const = 0;
+  // Sets the compositor of schedule.spans[first..]: the owner when k = 1, assign() otherwise.
+  // The schedule builder calls it once a row instead of assign() once a span; an override
+  // must give the same compositors, only faster.
+  virtual void assignSpans(Schedule& schedule, size_t first) const;
 };
 
 // The paper's rule, restricted to the cover set: cover[((x0 + y) * P) mod k]. The compositor is
@@ -21,6 +25,7 @@ class PaperAssignment final : public AssignmentPolicy
 public:
   static constexpr uint64_t Prime = 1000003;
   int32_t assign(const Span& span, const int32_t* cover) const override;
+  void assignSpans(Schedule& schedule, size_t first) const override;
 };
 
 // Host-aware: the host composites an overlap span it covers exactly when that lowers the total
@@ -34,6 +39,7 @@ class HostAwareAssignment final : public AssignmentPolicy
 public:
   explicit HostAwareAssignment(int32_t host) : host_(host) {}
   int32_t assign(const Span& span, const int32_t* cover) const override;
+  void assignSpans(Schedule& schedule, size_t first) const override;
 
 private:
   int32_t host_;

@@ -9,8 +9,8 @@ void FrameScheduler::compute(const std::vector<Box>& bounds, const ViewGeometry&
   bool wholeFrame, const AssignmentPolicy& policy)
 {
   const auto rasterize = [&](size_t owner, RowRange window) {
-    footprints_[owner].rasterize(projectBox(bounds[owner], view.viewProjection, view.width, view.height),
-      view.width, view.height, view.marginPixels, window);
+    projectBox(bounds[owner], view.viewProjection, view.width, view.height, projection_, hull_);
+    footprints_[owner].rasterize(hull_, view.width, view.height, view.marginPixels, window);
   };
   footprints_.resize(bounds.size());
   rasterize(size_t(rank), { 0, view.height });

@@ -3,6 +3,7 @@
 // it needs, and build its spans. The host builds every span, since it must know what it receives.
 #include "geometry/Box.h"
 #include "geometry/Footprint.h"
+#include "geometry/Projection.h"
 #include "schedule/Schedule.h"
 
 #include <Eigen/Core>
@@ -33,6 +34,8 @@ public:
 
 private:
   ScheduleBuilder builder_;
+  ProjectionScratch projection_; // scratch, reused
+  Polygon hull_;                 // scratch, reused
   std::vector<Footprint> footprints_;
   Schedule schedule_;
 };

@@ -48,9 +48,23 @@ public:
 private:
   void buildRow(const std::vector<Footprint>& footprints, int32_t y, RowInterval window,
     const AssignmentPolicy& policy, Schedule& schedule);
+  void startSweep(const std::vector<Footprint>& footprints);
+  void refreshEvents(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
+  void sortEvents();
+  template <bool OneWord>
+  void sweepRow(int32_t y, Schedule& schedule);
+  int32_t* coverRoom(uint32_t coverCount);
+  void appendSpan(int32_t y, int32_t x0, int32_t x1, uint32_t coverCount, Schedule& schedule);
 
-  std::vector<uint64_t> events_; // scratch, reused
-  std::vector<int32_t> active_;  // scratch, reused
+  // Scratch, reused. events_ carries one row's sorted events to the next: neighbouring rows
+  // cross nearly the same edges at nearly the same columns, so the order barely changes.
+  std::vector<uint64_t> events_;
+  std::vector<int32_t> arrivals_;    // ranks with a footprint, by first row
+  size_t nextArrival_ = 0;           // arrivals_[nextArrival_..] have not begun yet
+  std::vector<int32_t> waiting_;     // ranks whose rows have begun that have no events on this row
+  std::vector<uint64_t> activeBits_; // the sweep's cover set, one bit per rank: sorted for free
+  std::vector<int32_t> rowCovers_;   // this row's cover sets, with room to spare
+  size_t rowCoverCount_ = 0;
 };
 
 } // namespace slic

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 using namespace slic;
@@ -67,6 +68,71 @@ TEST(ConvexHull, DegenerateInputs)
   EXPECT_TRUE(convexHull({}).empty());
   EXPECT_EQ(convexHull({ { 1, 1 }, { 1, 1 } }).size(), 1u);
   EXPECT_EQ(convexHull({ { 0, 0 }, { 1, 1 }, { 2, 2 } }).size(), 2u);
+}
+
+// Rasterisation crosses the edges row range by row range (extentsOfRows); extentAt is the plain
+// per-line definition. They must agree to the bit, or ranks could disagree with older builds.
+TEST(Footprint, RowRangeExtentsEqualPerLineExtentsBitForBit)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-40.0, 140.0);
+  std::uniform_int_distribution<int> count(1, 12);
+  HullEdges edges;
+  std::vector<double> left, right;
+  for (int trial = 0; trial < 5000; ++trial)
+  {
+    std::vector<Point2> points(count(random));
+    for (Point2& p : points)
+    {
+      p = { coordinate(random), coordinate(random) };
+      if (trial % 3 == 0)
+      {
+        p = (p * 0.25).array().round() * 4.0; // horizontal edges, vertices on pixel centres' lines
+      }
+      if (trial % 7 == 0)
+      {
+        p.y() = std::round(p.y()) + 0.5;
+      }
+    }
+    edges.assign(convexHull(points));
+    const int32_t begin = trial % 5 == 0 ? -60 : 0;
+    const int32_t end = 100 + trial % 50;
+    edges.extentsOfRows(begin, end, left, right);
+    for (int32_t y = begin; y < end; ++y)
+    {
+      double xLeft, xRight;
+      if (edges.extentAt(y + 0.5, xLeft, xRight))
+      {
+        ASSERT_EQ(left[y - begin], xLeft) << "trial " << trial << ", row " << y;
+        ASSERT_EQ(right[y - begin], xRight) << "trial " << trial << ", row " << y;
+      }
+      else
+      {
+        ASSERT_FALSE(left[y - begin] <= right[y - begin]) << "trial " << trial << ", row " << y;
+      }
+    }
+  }
+}
+
+TEST(Projection, ScratchOverloadEqualsTheAllocatingOne)
+{
+  slic::testing::RandomCaseGenerator generator(77);
+  ProjectionScratch scratch;
+  Polygon hull;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const slic::testing::RandomCase c = generator.next(200 * 200);
+    for (const Box& box : c.boxes)
+    {
+      projectBox(box, c.viewProjection, c.width, c.height, scratch, hull);
+      const Polygon expected = projectBox(box, c.viewProjection, c.width, c.height);
+      ASSERT_EQ(hull.size(), expected.size());
+      for (size_t i = 0; i < hull.size(); ++i)
+      {
+        ASSERT_EQ(hull[i], expected[i]);
+      }
+    }
+  }
 }
 
 TEST(Projection, BoxBehindTheNearPlaneHasNoFootprint)
