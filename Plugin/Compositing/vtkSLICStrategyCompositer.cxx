@@ -10,6 +10,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWindow.h"
 
 #include <array>
 #include <cstring>
@@ -68,6 +69,32 @@ bool colorWithoutDepth(const vtkUnsignedCharArray* colors, const vtkFloatArray* 
     }
   }
   return false;
+}
+// The size of the image vtkSynchronizedRenderers captures from the renderer: its viewport in
+// whole window pixels, truncated as vtkRawImage::Capture truncates. vtkViewport::GetSize rounds
+// instead, so with an image reduction factor (a viewport of a third, say) the two can differ by
+// a pixel; the image is what the pixels were read from.
+std::array<int, 2> capturedSize(vtkRenderer* renderer)
+{
+  vtkWindow* window = renderer->GetVTKWindow();
+  if (!window)
+  {
+    return { renderer->GetSize()[0], renderer->GetSize()[1] };
+  }
+  const int* pixels = window->GetActualSize();
+  const double* viewport = renderer->GetViewport();
+  return { int(pixels[0] * viewport[2]) - int(pixels[0] * viewport[0]),
+    int(pixels[1] * viewport[3]) - int(pixels[1] * viewport[1]) };
+}
+
+// The renderer's image size that matches the buffer's pixel count, preferring GetSize; the
+// renderer's own size when neither matches (the caller reports the mismatch).
+std::array<int, 2> imageSize(vtkRenderer* renderer, vtkIdType pixelCount)
+{
+  const std::array<int, 2> rounded{ renderer->GetSize()[0], renderer->GetSize()[1] };
+  const std::array<int, 2> captured = capturedSize(renderer);
+  const bool capturedMatches = vtkIdType(captured[0]) * captured[1] == pixelCount;
+  return vtkIdType(rounded[0]) * rounded[1] != pixelCount && capturedMatches ? captured : rounded;
 }
 } // namespace
 
@@ -170,8 +197,9 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
   int width = 0, height = 0;
   if (this->Renderer)
   {
-    width = this->Renderer->GetSize()[0];
-    height = this->Renderer->GetSize()[1];
+    const std::array<int, 2> size = imageSize(this->Renderer, pixels);
+    width = size[0];
+    height = size[1];
     problems[SizeMismatch] = vtkIdType(width) * height == pixels ? 0 : mark;
   }
   else

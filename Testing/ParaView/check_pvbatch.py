@@ -5,8 +5,9 @@
 
 The CT volume (ordered compositing) in SLICRenderView with each algorithm, with and without
 active-pixel encoding, must match the same scene in RenderView and the baseline
-pv-ct-np<N>.png; the opaque bone isosurface (z-buffer compositing) must match RenderView. The
-view's statistics must show a composited frame on every run.
+pv-ct-np<N>.png, also with a still-render image reduction factor of 3; the opaque bone
+isosurface (z-buffer compositing) must match RenderView. The view's statistics must show a
+composited frame on every run.
 """
 import argparse
 import os
@@ -61,6 +62,32 @@ def check_volume(checks, reader, args, ranks):
     simple.Delete(view)
 
 
+def check_reduced_image(checks, reader, args, ranks):
+    """Still renders with an image reduction factor. At 3, which does not divide the view, the
+    captured image is a pixel smaller than the renderer's rounded size and the compositer must
+    take the captured one; IceT pastes its own, rounded, size, so against IceT only factor 2 is
+    held to the usual thresholds, and factor 3 is held to them against another strategy."""
+    for factor in (2, 3):
+        reduce = lambda view: setattr(view, "StillRenderImageReductionFactor", factor)
+        icet_path = os.path.join(args.out, f"icet-ct-np{ranks}-reduced{factor}.png")
+        simple.Delete(render("RenderView", reader, pv_scene.show_volume, icet_path, reduce))
+        paths = {}
+        for algorithm in ("SLIC", "DirectSend"):
+            what = f"volume, {algorithm}, image reduced {factor}x, {ranks} ranks"
+            paths[algorithm] = os.path.join(args.out, f"slic-ct-np{ranks}-{algorithm}-reduced{factor}.png")
+            view = render("SLICRenderView", reader, pv_scene.show_volume, paths[algorithm],
+                          lambda v: (reduce(v), setattr(v, "CompositingAlgorithm", algorithm)))
+            check_statistics(checks, view, what, ranks)
+            simple.Delete(view)
+        what = f"volume, SLIC, image reduced {factor}x, {ranks} ranks"
+        if factor == 2:
+            checks.same_image(paths["SLIC"], icet_path, what + " against RenderView")
+        else:
+            checks.same_image(paths["SLIC"], paths["DirectSend"], what + " against DirectSend")
+            checks.same_image(paths["SLIC"], icet_path, what + " against RenderView (a pixel's resampling)",
+                              mean=4.0, beyond=0.06)
+
+
 def check_opaque(checks, reader, args, ranks):
     icet_path = os.path.join(args.out, f"icet-bone-np{ranks}.png")
     simple.Delete(render("RenderView", reader, pv_scene.show_bone_surface, icet_path))
@@ -88,6 +115,7 @@ def main():
     reader = pv_scene.open_ct(args.data)
     checks = pv_scene.Checks()
     check_volume(checks, reader, args, ranks)
+    check_reduced_image(checks, reader, args, ranks)
     check_opaque(checks, reader, args, ranks)
     checks.finish()
 
