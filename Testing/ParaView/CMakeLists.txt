@@ -24,3 +24,9 @@ foreach(ranks 1 4)
             --plugin ${plugin} --data ${ct} --baselines ${baselines} --out ${out}/client-server-np${ranks})
   set_tests_properties(paraview.client_server.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2)
 endforeach()
+
+# The plugin links VTK only as ParaView 5.11's own -pv5.11 libraries (never Debian's libvtk9).
+add_test(NAME paraview.links_only_paraview_vtk
+  COMMAND sh -c "ldd '${plugin}' > libraries.txt && grep -q 'libvtkRemotingViews-pv5.11' libraries.txt && ! grep 'libvtk' libraries.txt | grep -v -- '-pv5.11' && echo 'only -pv5.11 VTK libraries'")
+set_tests_properties(paraview.links_only_paraview_vtk PROPERTIES LABELS paraview
+  PASS_REGULAR_EXPRESSION "only -pv5.11 VTK libraries")
