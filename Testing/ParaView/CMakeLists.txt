@@ -1,5 +1,8 @@
 # The ParaView plugin (label paraview): SLICRenderView in pvbatch against RenderView (IceT) and
 # baselines, and in client-server mode through pvserver, under the X server ./slic test starts.
+# They run alone: with two cores busy, Xvfb can be slow to accept a burst of new clients (several
+# ranks and a server opening windows at once), and a refused connection aborts a ParaView rank
+# ("bad X server connection"); CI saw that once while another test was starting.
 find_program(SLIC_PVBATCH pvbatch REQUIRED)
 find_program(SLIC_PVSERVER pvserver REQUIRED)
 find_program(SLIC_PVPYTHON pvpython REQUIRED)
@@ -14,7 +17,7 @@ foreach(ranks 3 4)
             --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_pvbatch.py --plugin ${plugin}
             --data ${ct} --baselines ${baselines} --out ${out}/pvbatch-np${ranks})
   set_tests_properties(paraview.pvbatch.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-    PASS_REGULAR_EXPRESSION "all checks passed")
+    PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON)
 endforeach()
 
 foreach(ranks 1 4)
@@ -22,7 +25,8 @@ foreach(ranks 1 4)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server.py --ranks ${ranks}
             --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
             --plugin ${plugin} --data ${ct} --baselines ${baselines} --out ${out}/client-server-np${ranks})
-  set_tests_properties(paraview.client_server.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2)
+  set_tests_properties(paraview.client_server.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+    RUN_SERIAL ON)
 endforeach()
 
 # The plugin links VTK only as ParaView 5.11's own -pv5.11 libraries (never Debian's libvtk9).
