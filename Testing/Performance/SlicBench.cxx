@@ -25,7 +25,6 @@ using namespace slic::bench;
 namespace
 {
 constexpr int Host = 0;
-constexpr int ConnectTag = 7101; // the connection warm-up's handshakes, before any strategy runs
 
 struct Measurement
 {
@@ -223,48 +222,12 @@ int prerender(Communicator& comm, const BenchOptions& options)
   return 0;
 }
 
-// Open MPI 4.1's TCP transport can hang when every pair of 64 ranks makes first contact at once
-// (the emulated cluster): open each pair's connection in rank order, one message per pair, before
-// anything is timed. Pairs follow one total order on every rank, so the chain cannot deadlock.
-void openConnectionsInRankOrder(Communicator& comm)
-{
-  const double start = comm.now();
-  uint8_t token = 0;
-  for (int low = 0; low < comm.size(); ++low)
-  {
-    for (int high = low + 1; high < comm.size(); ++high)
-    {
-      if (comm.rank() != low && comm.rank() != high)
-      {
-        continue;
-      }
-      RequestSet handshake;
-      if (comm.rank() == low)
-      {
-        comm.postSend(handshake, high, ConnectTag, &token, 1);
-      }
-      else
-      {
-        comm.postReceive(handshake, low, ConnectTag, &token, 1);
-      }
-      comm.waitAll(handshake);
-    }
-  }
-  comm.barrier();
-  if (comm.rank() == Host)
-  {
-    std::printf("[slic-bench] connections between all %d ranks opened in %.2f s\n", comm.size(), comm.now() - start);
-    std::fflush(stdout);
-  }
-}
-
 int run(Communicator& comm, const BenchOptions& options)
 {
   if (options.prerender)
   {
     return prerender(comm, options);
   }
-  openConnectionsInRankOrder(comm);
   const bool isHost = comm.rank() == Host;
   const std::vector<testing::StrategyConfig> configs = configsOf(options);
   std::vector<std::unique_ptr<Strategy>> strategies;

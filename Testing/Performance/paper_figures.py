@@ -58,7 +58,7 @@ def means_of_known(rows, value):
 
 def plot(path, series, ylabel, title, logy=True, styles=None):
     sizes = sorted({size for _, size in series})
-    figure, axes = plt.subplots(1, len(sizes), figsize=(4.5 * len(sizes), 4), squeeze=False)
+    figure, axes = plt.subplots(1, len(sizes), figsize=(max(4.5 * len(sizes), 7), 4), squeeze=False)
     for axis, size in zip(axes[0], sizes):
         for (name, s), points in sorted(series.items()):
             if s == size:
