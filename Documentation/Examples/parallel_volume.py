@@ -10,7 +10,8 @@ every frame's statistics are printed. With one rank the whole volume is rendered
 reference the composited images are compared with.
 
 Needs the build's Python package on PYTHONPATH (build/lib/python3/dist-packages) or SLIC
-installed, the volumes extracted by `./slic build` (build/Data), and an X display (xvfb-run -a).
+installed, the volumes extracted by `./slic build` (build/Data), and an X display
+(xvfb-run -a -s -noreset).
 """
 import argparse
 import math
@@ -180,7 +181,7 @@ def main():
     if not os.path.isfile(path) or not os.environ.get("DISPLAY"):
         if rank == 0:
             print(f"parallel_volume: error: needs {path} (./slic build extracts it) and an X display "
-                  "(run under xvfb-run -a)", file=sys.stderr)
+                  "(run under xvfb-run -a -s -noreset)", file=sys.stderr)
         return 1
     block = BlockRenderer(path, args.volume, rank, ranks, args.width, args.height)
     compositer = make_compositer(args.algorithm, controller, block, args.rle)

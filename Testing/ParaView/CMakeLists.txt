@@ -1,8 +1,8 @@
 # The ParaView plugin (label paraview): SLICRenderView in pvbatch against RenderView (IceT) and
 # baselines, and in client-server mode through pvserver, under the X server ./slic test starts.
-# They run alone: with two cores busy, Xvfb can be slow to accept a burst of new clients (several
-# ranks and a server opening windows at once), and a refused connection aborts a ParaView rank
-# ("bad X server connection"); CI saw that once while another test was starting.
+# Each takes both test slots (PROCESSORS 2) and runs alone. A ParaView rank aborts when the X
+# server refuses its connection ("bad X server connection"); ./slic test starts Xvfb with -noreset
+# so that it never resets, and drops connections, as its last client disconnects.
 find_program(SLIC_PVBATCH pvbatch REQUIRED)
 find_program(SLIC_PVSERVER pvserver REQUIRED)
 find_program(SLIC_PVPYTHON pvpython REQUIRED)

@@ -53,7 +53,7 @@ std::string volumeSceneError(const BenchOptions& options)
   if (!display || !*display)
   {
     return "rendering the " + options.scene + " scene needs an X display (DISPLAY is unset): run under "
-           "xvfb-run -a, or fill --image-cache DIR with --prerender there first";
+           "xvfb-run -a -s -noreset, or fill --image-cache DIR with --prerender there first";
   }
   return "";
 #endif

@@ -57,7 +57,8 @@ choose_scene() {
 prerender() {
   local n=$1 size=$2
   echo "[paper]   pre-rendering the CT on $n ranks at ${size}x${size}, $views views"
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 xvfb-run -a mpiexec -n "$n" --oversubscribe \
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+    xvfb-run -a -s -noreset mpiexec -n "$n" --oversubscribe \
     "$build/bin/slic-bench" --scene ct --data "$data" --size "${size}x${size}" --views "$views" --format rgba8 \
     --image-cache "$cache_root/n$n-s$size" --prerender | sed 's/^/[paper]   /'
 }

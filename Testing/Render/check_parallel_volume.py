@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Render regression for the VTK compositers, under mpiexec and an X server (xvfb-run -a).
+"""Render regression for the VTK compositers, under mpiexec and an X server
+(xvfb-run -a -s -noreset).
 
 Every rank renders its block of the CT volume for each view; the image is composited with each
 compositer (slic, direct-send, binary-swap, radix-k). Rank 0 checks each result

@@ -24,7 +24,7 @@ def environment_ready(args, comm, name):
     """Collective: False, with the reasons printed by rank 0, without an X display or the CT."""
     problems = []
     if not os.environ.get("DISPLAY"):
-        problems.append("no X display: run under xvfb-run -a")
+        problems.append("no X display: run under xvfb-run -a -s -noreset")
     if not os.path.isfile(args.volume):
         problems.append(f"{args.volume} is missing: ./slic build extracts it from invesalius-examples")
     problems = comm.bcast(problems, root=0)
