@@ -1,8 +1,8 @@
 # The ParaView plugin (label paraview): SLICRenderView in pvbatch against RenderView (IceT) and
 # baselines, and in client-server mode through pvserver, under the X server ./slic test starts.
 # Each takes both test slots (PROCESSORS 2) and runs alone. A ParaView rank aborts when the X
-# server refuses its connection ("bad X server connection"); ./slic test starts Xvfb with -noreset
-# so that it never resets, and drops connections, as its last client disconnects.
+# server refuses its connection ("bad X server connection"), so ./slic test starts Xvfb with
+# -noreset: without it the server resets, dropping new connections, whenever its last client leaves.
 find_program(SLIC_PVBATCH pvbatch REQUIRED)
 find_program(SLIC_PVSERVER pvserver REQUIRED)
 find_program(SLIC_PVPYTHON pvpython REQUIRED)

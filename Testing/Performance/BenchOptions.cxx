@@ -1,6 +1,7 @@
 #include "BenchOptions.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <sstream>
 
 namespace slic::bench
@@ -50,7 +51,22 @@ const char* usage()
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
-         "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M]\n";
+         "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
+         "                           [--data DIR] [--csv PATH]\n";
+}
+
+std::string volumePath(const BenchOptions& options)
+{
+  const char* environment = std::getenv("SLIC_DATA");
+#ifdef SLIC_DEFAULT_DATA_DIRECTORY
+  const std::string fallback = SLIC_DEFAULT_DATA_DIRECTORY;
+#else
+  const std::string fallback = "Data";
+#endif
+  const std::string directory = !options.dataDirectory.empty() ? options.dataDirectory
+    : environment                                             ? environment
+                                                              : fallback;
+  return directory + "/" + options.scene + ".vti";
 }
 
 bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& error, bool& wantsHelp)

@@ -35,4 +35,7 @@ struct BenchOptions
 bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& error, bool& wantsHelp);
 const char* usage();
 
+// The .vti of a volume scene: in --data DIR, else $SLIC_DATA, else the build's Data.
+std::string volumePath(const BenchOptions& options);
+
 } // namespace slic::bench

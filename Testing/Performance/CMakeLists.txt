@@ -18,6 +18,15 @@ endif()
 
 add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx)
 target_link_libraries(slic-schedule-bench PRIVATE slic_testing)
+if(SLIC_ENABLE_VTK)
+  # The volume scenes' blocks and cameras (--scene ct|mri); it never renders.
+  target_sources(slic-schedule-bench PRIVATE VolumeScene.cxx)
+  target_compile_definitions(slic-schedule-bench PRIVATE SLIC_BENCH_VOLUMES=1
+    SLIC_DEFAULT_DATA_DIRECTORY="${CMAKE_BINARY_DIR}/Data")
+  target_link_libraries(slic-schedule-bench PRIVATE VTK::IOXML VTK::CommonDataModel VTK::ImagingCore
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+  vtk_module_autoinit(TARGETS slic-schedule-bench MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+endif()
 
 add_executable(slic-soak SoakBench.cxx)
 target_link_libraries(slic-soak PRIVATE slic_testing)
@@ -53,6 +62,16 @@ if(SLIC_ENABLE_VTK)
             --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
             --work ${CMAKE_BINARY_DIR}/Testing/image-cache)
   set_tests_properties(render.slic-bench.image-cache PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2)
+endif()
+if(SLIC_ENABLE_VTK)
+  # The spans of the paper's Figures 11 and 12, counted without rendering, against the spans SLIC
+  # scheduled in rendered runs of the same views (check_schedule_spans.py).
+  add_test(NAME render.slic-schedule-bench.spans
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schedule_spans.py --bench $<TARGET_FILE:slic-bench>
+            --schedule-bench $<TARGET_FILE:slic-schedule-bench> --mpiexec ${MPIEXEC_EXECUTABLE}
+            --data ${CMAKE_BINARY_DIR}/Data --work ${CMAKE_BINARY_DIR}/Testing/schedule-spans)
+  set_tests_properties(render.slic-schedule-bench.spans PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "counts the spans slic-bench schedules")
 endif()
 # The alpha-beta model of the paper's cluster against hand-computed predictions.
 add_test(NAME python.cluster_model

@@ -1,15 +1,23 @@
 // slic-schedule-bench: the time one rank takes to compute its SLIC schedule (footprints, spans,
 // assignment), for every rank of a simulated decomposition, without MPI traffic. Single process,
-// so that the figure is the computation alone.
+// so that the figure is the computation alone. The decomposition is the boxes' cube, or a volume
+// scene's k-d blocks seen by slic-bench's own cameras; a schedule needs only that geometry, so the
+// volume is never rendered and no X display is needed (the paper's Figures 11 and 12 at 120 views).
 #include "BenchOptions.h"
 #include "LowerBounds.h"
 #include "SyntheticScene.h"
 #include "schedule/AssignmentPolicy.h"
 #include "schedule/FrameScheduler.h"
+#ifdef SLIC_BENCH_VOLUMES
+#include "VolumeScene.h"
+#endif
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <memory>
+#include <stdexcept>
 
 using namespace slic;
 using namespace slic::bench;
@@ -37,6 +45,72 @@ double secondsToSchedule(FrameScheduler& scheduler, const std::vector<Box>& boun
   }
   return best;
 }
+
+// The blocks of a decomposition and the world-to-clip matrix of each view direction.
+struct SceneGeometry
+{
+  std::vector<Box> blocks;
+  std::function<Eigen::Matrix4d(const Eigen::Vector3d&)> aim;
+};
+
+bool openGeometry(const BenchOptions& options, SceneGeometry& geometry, std::string& error)
+{
+  if (options.scene == "boxes")
+  {
+    geometry.blocks = testing::cubeBlocks(options.blocks);
+    geometry.aim = [&options](const Eigen::Vector3d& direction)
+    {
+      Box cube;
+      cube.min = Eigen::Vector3d::Zero();
+      cube.max = Eigen::Vector3d::Ones();
+      return testing::orbitCamera(cube, direction, options.width, options.height);
+    };
+    return true;
+  }
+#ifdef SLIC_BENCH_VOLUMES
+  try
+  {
+    // Rank 0's view of the split: every rank's blocks and cameras are the same.
+    auto scene = std::make_shared<VolumeScene>(
+      volumePath(options), options.scene, 0, options.blocks, options.width, options.height);
+    geometry.blocks = scene->blocks();
+    geometry.aim = [scene](const Eigen::Vector3d& direction) { return scene->aim(direction); };
+    return true;
+  }
+  catch (const std::exception& failure)
+  {
+    error = failure.what();
+    return false;
+  }
+#else
+  error = "this build has no VTK (SLIC_ENABLE_VTK is off), so no " + options.scene + " scene";
+  return false;
+#endif
+}
+
+// The scene's own footprint margin unless --margin says otherwise, as slic-bench chooses it.
+int marginOf(const BenchOptions& options)
+{
+  return options.margin >= 0 ? options.margin : options.scene == "boxes" ? 0 : 1;
+}
+
+std::FILE* openCsv(const std::string& path, std::string& error)
+{
+  if (path.empty())
+  {
+    return nullptr;
+  }
+  std::FILE* csv = std::fopen(path.c_str(), "w");
+  if (!csv)
+  {
+    error = "cannot write " + path;
+    return nullptr;
+  }
+  std::fputs("scene,blocks,width,height,view,spans_total,spans_max_rank,host_schedule_s,"
+             "slowest_rank_schedule_s,mean_rank_schedule_s\n",
+    csv);
+  return csv;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -46,21 +120,25 @@ int main(int argc, char** argv)
   bool help = false;
   if (!parseOptions(argc, argv, options, error, help) || help)
   {
-    std::fprintf(help ? stdout : stderr, "%s%s", help ? "" : ("slic-schedule-bench: error: " + error + "\n").c_str(), usage());
+    const std::string message = help ? "" : "slic-schedule-bench: error: " + error + "\n";
+    std::fprintf(help ? stdout : stderr, "%s%s", message.c_str(), usage());
     return help ? 0 : 2;
   }
-  const std::vector<Box> bounds = testing::cubeBlocks(options.blocks);
-  Box cube;
-  cube.min = Eigen::Vector3d::Zero();
-  cube.max = Eigen::Vector3d::Ones();
+  SceneGeometry geometry;
+  std::FILE* csv = openGeometry(options, geometry, error) ? openCsv(options.csvPath, error) : nullptr;
+  if (!error.empty())
+  {
+    std::fprintf(stderr, "slic-schedule-bench: error: %s\n", error.c_str());
+    return 2;
+  }
+  const std::vector<Box>& bounds = geometry.blocks;
   const auto directions = testing::sphereDirections(options.views);
   FrameScheduler scheduler;
   std::vector<double> hostTimes, worstRankTimes, meanRankTimes, spans, maxSpans;
   std::vector<std::vector<double>> perRank(options.blocks);
   for (int v = 0; v < options.views; ++v)
   {
-    const ViewGeometry view{ options.width, options.height,
-      testing::orbitCamera(cube, directions[v], options.width, options.height), std::max(options.margin, 0) };
+    const ViewGeometry view{ options.width, options.height, geometry.aim(directions[v]), marginOf(options) };
     double worst = 0.0, sum = 0.0, mostSpans = 0.0;
     for (int rank = 1; rank < options.blocks; ++rank)
     {
@@ -78,14 +156,24 @@ int main(int argc, char** argv)
     std::printf("[view %d/%d] host %.3f ms, slowest other rank %.3f ms, mean other rank %.3f ms, spans %0.f\n", v + 1,
       options.views, 1e3 * hostTimes.back(), 1e3 * worst, 1e3 * meanRankTimes.back(), spans.back());
     std::fflush(stdout);
+    if (csv)
+    {
+      std::fprintf(csv, "%s,%d,%d,%d,%d,%.0f,%.0f,%.9f,%.9f,%.9f\n", options.scene.c_str(), options.blocks,
+        options.width, options.height, v, spans.back(), mostSpans, hostTimes.back(), worst, meanRankTimes.back());
+    }
+  }
+  if (csv && std::fclose(csv) != 0)
+  {
+    std::fprintf(stderr, "slic-schedule-bench: error: cannot write %s\n", options.csvPath.c_str());
+    return 2;
   }
   double worstMedian = 0.0;
   for (int rank = 1; rank < options.blocks; ++rank)
   {
     worstMedian = std::max(worstMedian, median(perRank[rank]));
   }
-  std::printf("\n%d blocks, %dx%d, %d views (medians over views):\n", options.blocks, options.width, options.height,
-    options.views);
+  std::printf("\n%d blocks (%s), %dx%d, %d views (medians over views):\n", options.blocks, options.scene.c_str(),
+    options.width, options.height, options.views);
   std::printf("  host (builds every span):          %.3f ms\n", 1e3 * median(hostTimes));
   std::printf("  slowest non-host rank, its median: %.3f ms\n", 1e3 * worstMedian);
   std::printf("  mean non-host rank:                %.3f ms\n", 1e3 * median(meanRankTimes));

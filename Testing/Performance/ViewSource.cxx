@@ -18,20 +18,6 @@ namespace slic::bench
 {
 namespace
 {
-std::string volumePath(const BenchOptions& options)
-{
-  const char* environment = std::getenv("SLIC_DATA");
-#ifdef SLIC_DEFAULT_DATA_DIRECTORY
-  const std::string fallback = SLIC_DEFAULT_DATA_DIRECTORY;
-#else
-  const std::string fallback = "Data";
-#endif
-  const std::string directory = !options.dataDirectory.empty() ? options.dataDirectory
-    : environment                                             ? environment
-                                                              : fallback;
-  return directory + "/" + options.scene + ".vti";
-}
-
 bool fileExists(const std::string& path)
 {
   struct stat status{};

@@ -143,6 +143,26 @@ VolumeScene::~VolumeScene() = default;
 Eigen::Matrix4d VolumeScene::render(const Eigen::Vector3d& direction, Image& local)
 {
   Pipeline& p = *pipeline_;
+  aim(direction);
+  p.window->Render();
+
+  ImageView view = local.view();
+  if (view.format == PixelFormat::RGBA8)
+  {
+    p.window->GetRGBACharPixelData(0, 0, width_ - 1, height_ - 1, 0, p.bytes);
+    std::memcpy(view.color, p.bytes->GetPointer(0), view.colorBytes);
+  }
+  else
+  {
+    p.window->GetRGBAPixelData(0, 0, width_ - 1, height_ - 1, 0, p.floats);
+    std::memcpy(view.color, p.floats->GetPointer(0), view.colorBytes);
+  }
+  return viewProjection();
+}
+
+Eigen::Matrix4d VolumeScene::aim(const Eigen::Vector3d& direction)
+{
+  Pipeline& p = *pipeline_;
   double bounds[6];
   p.whole->GetBounds(bounds);
   const Eigen::Vector3d centre(
@@ -157,20 +177,14 @@ Eigen::Matrix4d VolumeScene::render(const Eigen::Vector3d& direction, Image& loc
   const bool vertical = std::abs(direction.normalized().z()) > 0.9;
   camera->SetViewUp(0, vertical ? 1 : 0, vertical ? 0 : 1);
   p.renderer->ResetCameraClippingRange(bounds); // the whole volume's, the same on every rank
-  p.window->Render();
+  return viewProjection();
+}
 
-  ImageView view = local.view();
-  if (view.format == PixelFormat::RGBA8)
-  {
-    p.window->GetRGBACharPixelData(0, 0, width_ - 1, height_ - 1, 0, p.bytes);
-    std::memcpy(view.color, p.bytes->GetPointer(0), view.colorBytes);
-  }
-  else
-  {
-    p.window->GetRGBAPixelData(0, 0, width_ - 1, height_ - 1, 0, p.floats);
-    std::memcpy(view.color, p.floats->GetPointer(0), view.colorBytes);
-  }
-  vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(p.renderer->GetTiledAspectRatio(), -1, 1);
+Eigen::Matrix4d VolumeScene::viewProjection() const
+{
+  Pipeline& p = *pipeline_;
+  vtkMatrix4x4* m =
+    p.renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(p.renderer->GetTiledAspectRatio(), -1, 1);
   Eigen::Matrix4d matrix;
   for (int i = 0; i < 4; ++i)
   {

@@ -28,7 +28,13 @@ public:
   // centre) into local, and returns the camera's world-to-clip matrix.
   Eigen::Matrix4d render(const Eigen::Vector3d& direction, Image& local);
 
+  // Points the camera as render does and returns its world-to-clip matrix, without rendering: the
+  // schedule of a view needs only this and the blocks, so it needs no X display.
+  Eigen::Matrix4d aim(const Eigen::Vector3d& direction);
+
 private:
+  Eigen::Matrix4d viewProjection() const;
+
   struct Pipeline;
   std::unique_ptr<Pipeline> pipeline_;
   std::vector<Box> blocks_;

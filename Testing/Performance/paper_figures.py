@@ -8,7 +8,8 @@ prediction from the run's counts and the host-link floor; cluster_model.py), OUT
 algorithm at the largest node count: measured, model, floor and their ratios), OUT/model.png
 (measured against predicted time against nodes) and OUT/figure7.png (time against nodes for each algorithm and size), figure8.png (the active-pixel
 variants), figure10.png (schedule time against nodes), figure11.png and figure12.png (spans per
-node and in total), and bytes.png (bytes sent against the lower bound).
+node and in total: from the spans pass's spans-n*-s*.csv, 120 views, when it ran), and bytes.png
+(bytes sent against the lower bound).
 """
 import collections
 import csv
@@ -33,6 +34,39 @@ def load(out):
     if not rows:
         sys.exit(f"paper_figures: error: no paper-n*-s*.csv under {out}")
     return rows
+
+
+def load_spans(out):
+    """The spans pass's CSVs (slic-schedule-bench, 120 views per point), or [] when it did not run."""
+    rows = []
+    for path in sorted(glob.glob(os.path.join(out, "spans-n*-s*.csv"))):
+        with open(path) as stream:
+            rows.extend(csv.DictReader(stream))
+    return rows
+
+
+def spans_means(rows, value):
+    """("slic", size) -> {nodes: mean of value over views}, from the spans pass's rows."""
+    sums = collections.defaultdict(lambda: collections.defaultdict(list))
+    for row in rows:
+        sums[("slic", int(row["width"]))][int(row["blocks"])].append(value(row))
+    return {key: {n: sum(v) / len(v) for n, v in per.items()} for key, per in sums.items()}
+
+
+def plot_spans(out, spans, slic):
+    """Figures 11 and 12 from the spans pass when it ran (the paper's 120 views), else from the
+    study's own views."""
+    if spans:
+        views = len({row["view"] for row in spans})
+        per_node = spans_means(spans, lambda r: int(r["spans_total"]) / int(r["blocks"]))
+        total = spans_means(spans, lambda r: int(r["spans_total"]))
+    else:
+        views = len({row["view"] for row in slic})
+        per_node = means(slic, lambda r: int(r["spans_total"]) / int(r["ranks"]))
+        total = means(slic, lambda r: int(r["spans_total"]))
+    plot(os.path.join(out, "figure11.png"), per_node, "spans per node",
+         f"Figure 11: spans per node, {views} views", logy=False)
+    plot(os.path.join(out, "figure12.png"), total, "spans", f"Figure 12: spans in total, {views} views", logy=False)
 
 
 def label(row):
@@ -89,10 +123,7 @@ def main(out):
     slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == "paper"]
     plot(os.path.join(out, "figure10.png"), means(slic, lambda r: 1e3 * float(r["schedule_s"])),
          "schedule time (ms)", "Figure 10: SLIC's schedule time, slowest rank", logy=False)
-    plot(os.path.join(out, "figure11.png"), means(slic, lambda r: int(r["spans_total"]) / int(r["ranks"])),
-         "spans per node", "Figure 11: spans per node", logy=False)
-    plot(os.path.join(out, "figure12.png"), means(slic, lambda r: int(r["spans_total"])),
-         "spans", "Figure 12: spans in total", logy=False)
+    plot_spans(out, load_spans(out), slic)
     plot(os.path.join(out, "bytes.png"),
          means([r for r in rows if r["algorithm"] != "reference"],
                lambda r: int(r["bytes_sent_total"]) / max(1, int(r["lower_bound_bytes"]))),

@@ -2,7 +2,9 @@
 # The paper's study on the emulated 100 Mbit/s cluster (Testing/Performance/netemu): SLIC, direct
 # send and binary swap, each with and without active-pixel encoding, and IceT's strategies, for
 # several node counts and image sizes. Writes one CSV per (nodes, size) under OUT and the figures
-# (paper_figures.py). Root only (network namespaces). Progress is printed as it goes.
+# (paper_figures.py). Root only (network namespaces). Progress is printed as it goes, a line per
+# view. First, outside the network, it counts the spans of every (nodes, size) over 120 views for
+# Figures 11 and 12 (slic-schedule-bench; spans-n*-s*.csv).
 #
 #   paper_study.sh BUILD OUT [--quick] [--nodes "N ..."] [--sizes "S ..."] [--views V] [--frames F]
 #
@@ -19,7 +21,7 @@ build=$1 out=$2
 shift 2
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 netemu="$here/netemu"
-nodes=(2 4 8 16 32 64) sizes=(256 512 1024 2048) views=36 frames=5
+nodes=(2 4 8 16 32 64) sizes=(256 512 1024 2048) views=36 frames=5 spans_views=120
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) nodes=(2 4 8) sizes=(256 512 1024) views=6 frames=3; shift ;;
@@ -63,8 +65,38 @@ prerender() {
     --image-cache "$cache_root/n$n-s$size" --prerender | sed 's/^/[paper]   /'
 }
 
+# One line as each view of a point is done (after the last algorithm's); the lines of every
+# algorithm go to the point's log.
+report_views() {
+  local point=$1 last="${algorithms##*,}" line view done_views total started=$SECONDS elapsed
+  while IFS= read -r line; do
+    [[ "$line" == "[view "*"] $last "* ]] || continue
+    view=${line#\[view } view=${view%%]*} done_views=${view%/*} total=${view#*/}
+    elapsed=$((SECONDS - started))
+    echo "[paper]   $point: view $view done, $elapsed s so far, about" \
+      "$((elapsed * (total - done_views) / done_views)) s to go"
+  done
+}
+
+# The paper's Figures 11 and 12 count spans over 120 views. A schedule needs only the blocks and
+# the cameras, so slic-schedule-bench computes them in one process, outside the network, with no
+# rendering.
+count_spans() {
+  local n size
+  for n in "${nodes[@]}"; do
+    for size in "${sizes[@]}"; do
+      "$build/bin/slic-schedule-bench" --scene "$scene" --data "$data" --blocks "$n" --size "${size}x${size}" \
+        --views "$spans_views" --csv "$out/spans-n$n-s$size.csv" > "$out/spans-n$n-s$size.log"
+      echo "[paper]   spans of $n blocks at ${size}x${size}, $spans_views views:" \
+        "$(grep 'spans in total' "$out/spans-n$n-s$size.log" | sed 's/^ *//')"
+    done
+  done
+}
+
 choose_scene
 scene_options=(--scene "$scene")
+echo "[paper] spans for Figures 11 and 12: ${#nodes[@]} node counts x ${#sizes[@]} sizes, $spans_views views"
+count_spans
 "$netemu" down > /dev/null
 trap '"$netemu" down > /dev/null' EXIT
 "$netemu" up "${nodes[-1]}" 100mbit
@@ -79,7 +111,7 @@ for n in "${nodes[@]}"; do
     fi
     "$netemu" run "$n" -- "$build/bin/slic-bench" "${scene_options[@]}" --algorithm "$algorithms" --rle both \
       --size "${size}x${size}" --views "$views" --frames "$frames" --format rgba8 \
-      --csv "$out/paper-n$n-s$size.csv" > "$out/paper-n$n-s$size.log"
+      --csv "$out/paper-n$n-s$size.csv" | tee "$out/paper-n$n-s$size.log" | report_views "$n nodes, ${size}x${size}"
     sed -n '/means over views/,$p' "$out/paper-n$n-s$size.log" | sed 's/^/[paper]   /'
     rm -rf "$cache_root/n$n-s$size"
   done
