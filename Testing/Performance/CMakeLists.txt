@@ -62,8 +62,6 @@ if(SLIC_ENABLE_VTK)
             --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
             --work ${CMAKE_BINARY_DIR}/Testing/image-cache)
   set_tests_properties(render.slic-bench.image-cache PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2)
-endif()
-if(SLIC_ENABLE_VTK)
   # The spans of the paper's Figures 11 and 12, counted without rendering, against the spans SLIC
   # scheduled in rendered runs of the same views (check_schedule_spans.py).
   add_test(NAME render.slic-schedule-bench.spans
