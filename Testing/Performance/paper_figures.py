@@ -26,44 +26,30 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cluster_model  # noqa: E402
 
 
-def load(out):
+def read_csvs(out, pattern):
     rows = []
-    for path in sorted(glob.glob(os.path.join(out, "paper-n*-s*.csv"))):
+    for path in sorted(glob.glob(os.path.join(out, pattern))):
         with open(path) as stream:
             rows.extend(csv.DictReader(stream))
+    return rows
+
+
+def load(out):
+    rows = read_csvs(out, "paper-n*-s*.csv")
     if not rows:
         sys.exit(f"paper_figures: error: no paper-n*-s*.csv under {out}")
     return rows
 
 
-def load_spans(out):
-    """The spans pass's CSVs (slic-schedule-bench, 120 views per point), or [] when it did not run."""
-    rows = []
-    for path in sorted(glob.glob(os.path.join(out, "spans-n*-s*.csv"))):
-        with open(path) as stream:
-            rows.extend(csv.DictReader(stream))
-    return rows
-
-
-def spans_means(rows, value):
-    """("slic", size) -> {nodes: mean of value over views}, from the spans pass's rows."""
-    sums = collections.defaultdict(lambda: collections.defaultdict(list))
-    for row in rows:
-        sums[("slic", int(row["width"]))][int(row["blocks"])].append(value(row))
-    return {key: {n: sum(v) / len(v) for n, v in per.items()} for key, per in sums.items()}
-
-
-def plot_spans(out, spans, slic):
-    """Figures 11 and 12 from the spans pass when it ran (the paper's 120 views), else from the
-    study's own views."""
-    if spans:
-        views = len({row["view"] for row in spans})
-        per_node = spans_means(spans, lambda r: int(r["spans_total"]) / int(r["blocks"]))
-        total = spans_means(spans, lambda r: int(r["spans_total"]))
-    else:
-        views = len({row["view"] for row in slic})
-        per_node = means(slic, lambda r: int(r["spans_total"]) / int(r["ranks"]))
-        total = means(slic, lambda r: int(r["spans_total"]))
+def plot_spans(out, slic):
+    """Figures 11 and 12 from the spans pass's spans-n*-s*.csv when it ran (slic-schedule-bench,
+    the paper's 120 views), else from the study's own views."""
+    spans = read_csvs(out, "spans-n*-s*.csv")
+    rows, nodes = (spans, "blocks") if spans else (slic, "ranks")
+    views = len({row["view"] for row in rows})
+    series = lambda r: ("slic", int(r["width"]))  # noqa: E731
+    per_node = means(rows, lambda r: int(r["spans_total"]) / int(r[nodes]), series, nodes)
+    total = means(rows, lambda r: int(r["spans_total"]), series, nodes)
     plot(os.path.join(out, "figure11.png"), per_node, "spans per node",
          f"Figure 11: spans per node, {views} views", logy=False)
     plot(os.path.join(out, "figure12.png"), total, "spans", f"Figure 12: spans in total, {views} views", logy=False)
@@ -73,11 +59,11 @@ def label(row):
     return row["algorithm"] + ("+rle" if row["rle"] == "1" else "")
 
 
-def means(rows, value):
-    """(label, size) -> {nodes: mean of value over views}"""
+def means(rows, value, series=lambda r: (label(r), int(r["width"])), nodes="ranks"):
+    """series(row) (by default (label, size)) -> {nodes: mean of value over views}"""
     sums = collections.defaultdict(lambda: collections.defaultdict(list))
     for row in rows:
-        sums[(label(row), int(row["width"]))][int(row["ranks"])].append(value(row))
+        sums[series(row)][int(row[nodes])].append(value(row))
     return {key: {n: sum(v) / len(v) for n, v in per.items()} for key, per in sums.items()}
 
 
@@ -123,7 +109,7 @@ def main(out):
     slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == "paper"]
     plot(os.path.join(out, "figure10.png"), means(slic, lambda r: 1e3 * float(r["schedule_s"])),
          "schedule time (ms)", "Figure 10: SLIC's schedule time, slowest rank", logy=False)
-    plot_spans(out, load_spans(out), slic)
+    plot_spans(out, slic)
     plot(os.path.join(out, "bytes.png"),
          means([r for r in rows if r["algorithm"] != "reference"],
                lambda r: int(r["bytes_sent_total"]) / max(1, int(r["lower_bound_bytes"]))),
