@@ -20,13 +20,14 @@ add_library(slic
   transport/Communicator.cxx
   strategy/BinarySwapStrategy.cxx
   strategy/DirectSendStrategy.cxx
-  strategy/FrameValidation.cxx
+  strategy/FrameAgreement.cxx
   strategy/PartitionExchange.cxx
   strategy/RadixKStrategy.cxx
   strategy/ReferenceStrategy.cxx
   strategy/SLICStrategy.cxx
   strategy/Statistics.cxx
   strategy/Strategy.cxx
+  strategy/Verdict.cxx
 )
 add_library(SLIC::slic ALIAS slic)
 target_include_directories(slic PUBLIC

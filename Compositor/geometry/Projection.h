@@ -17,7 +17,7 @@ std::vector<Eigen::Vector4d> clipBoxToNearPlane(const Box& box, const Eigen::Mat
 void clipBoxToNearPlane(const Box& box, const Eigen::Matrix4d& viewProjection, std::vector<Eigen::Vector4d>& vertices);
 
 // The convex hull in pixel coordinates of the visible part of the box; empty if none is visible.
-// Requires w > 0 at every clipped vertex (FrameValidation checks it).
+// Requires w > 0 at every clipped vertex (the frame's agreement checks it).
 Polygon projectBox(const Box& box, const Eigen::Matrix4d& viewProjection, int width, int height);
 
 // Scratch for projectBox, reused from frame to frame so that projecting allocates nothing.

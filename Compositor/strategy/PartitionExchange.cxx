@@ -111,7 +111,10 @@ void PartitionExchange::accumulateWire(const RangeCodec& codec, const uint8_t* w
       depthOf(to, layout, range.begin), first, &statistics.blendedPixels);
     if (!wire)
     {
-      throw std::runtime_error("SLIC: a received piece does not hold the pixels its schedule says");
+      // Recorded, not thrown: every message of the round still completes, and the statistics'
+      // collective tells every rank.
+      statistics.faults.report(Problem::DecodeFailure);
+      return;
     }
   }
 }
@@ -193,7 +196,7 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
 void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView& result, Statistics& statistics)
 {
   Communicator& comm = communicator_;
-  const int me = comm.rank(), host = frame_->description->hostRank;
+  const int me = comm.rank(), host = frame_->description.hostRank;
   const double start = comm.now();
   const ConstImageView source = current();
   if (me != host)

@@ -16,7 +16,7 @@ void ReferenceStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   Communicator& comm = communicator();
-  const FrameDescription& description = *frame.description;
+  const FrameDescription& description = frame.description;
   const size_t pixels = size_t(local.pixelCount());
   const size_t colorBytes = pixels * frame.layout.colorBytes();
   const size_t depthBytes = frame.layout.hasDepth() ? pixels * sizeof(float) : 0;
@@ -56,7 +56,7 @@ void ReferenceStrategy::compositeFrame(
 
 const uint8_t* ReferenceStrategy::imageOf(int rank, const PreparedFrame& frame, const ConstImageView& local) const
 {
-  if (rank == frame.description->hostRank)
+  if (rank == frame.description.hostRank)
   {
     return nullptr;
   }
@@ -67,7 +67,7 @@ void ReferenceStrategy::blendImages(const PreparedFrame& frame, const ConstImage
 {
   const size_t pixels = size_t(local.pixelCount());
   const size_t colorBytes = pixels * frame.layout.colorBytes();
-  const int host = frame.description->hostRank;
+  const int host = frame.description.hostRank;
   bool first = true;
   for (int rank : frame.visibilityOrder)
   {

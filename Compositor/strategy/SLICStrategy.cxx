@@ -24,13 +24,14 @@ size_t total(const std::vector<size_t>& counts)
   return std::accumulate(counts.begin(), counts.end(), size_t{ 0 });
 }
 
-const uint8_t* checked(const uint8_t* end)
+// A received slice that did not decode is recorded and skipped: every message still completes,
+// and the statistics' collective tells every rank.
+void recordDecode(const uint8_t* end, Statistics& statistics)
 {
   if (!end)
   {
-    throw std::runtime_error("SLIC: a received message does not hold the spans its schedule says");
+    statistics.faults.report(Problem::DecodeFailure);
   }
-  return end;
 }
 } // namespace
 
@@ -44,10 +45,14 @@ void SLICStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   Communicator& comm = communicator();
-  const bool isHost = comm.rank() == frame.description->hostRank;
+  const bool isHost = comm.rank() == frame.description.hostRank;
   const double start = comm.now();
   computeSchedule(frame);
   statistics.spans = schedule().spans.size();
+  if (options_.checkFootprints)
+  {
+    countPixelsOutsideFootprint(frame, local, statistics);
+  }
   const double scheduled = comm.now();
   statistics.seconds.schedule = scheduled - start;
 
@@ -57,10 +62,10 @@ void SLICStrategy::compositeFrame(
   postPieces();
   if (isHost)
   {
-    clearToBackground(result, frame.description->mode);
+    clearToBackground(result, frame.description.mode);
   }
   comm.waitAll(pieceReceives_);
-  locate(pieceSlots_, pieceReceiveBuffer_, pieceReceiveOffset_, pieceReceived_);
+  locate(pieceSlots_, pieceReceiveBuffer_, pieceReceiveOffset_, pieceReceived_, statistics);
   const double exchanged = comm.now();
   statistics.seconds.exchange = exchanged - scheduled;
 
@@ -72,8 +77,8 @@ void SLICStrategy::compositeFrame(
   comm.waitAll(resultReceives_);
   if (isHost)
   {
-    locate(resultSlots_, resultReceiveBuffer_, resultReceiveOffset_, resultReceived_);
-    assemble(frame, local, result);
+    locate(resultSlots_, resultReceiveBuffer_, resultReceiveOffset_, resultReceived_, statistics);
+    assemble(frame, local, result, statistics);
   }
   comm.waitAll(sends_);
   statistics.seconds.collect = comm.now() - blended;
@@ -81,7 +86,7 @@ void SLICStrategy::compositeFrame(
 
 void SLICStrategy::computeSchedule(const PreparedFrame& frame)
 {
-  const FrameDescription& d = *frame.description;
+  const FrameDescription& d = frame.description;
   const int me = communicator().rank();
   const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
   const PaperAssignment paper;
@@ -90,6 +95,45 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
     options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
   scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy);
   codec_ = RangeCodec(frame.layout, options_.activePixels);
+}
+
+// SLIC's premise: a rank drew nothing outside its footprint, so nothing there is lost. Background
+// is transparent black in over mode and the far depth in z-buffer mode.
+void SLICStrategy::countPixelsOutsideFootprint(
+  const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics) const
+{
+  const Footprint& own = footprints()[size_t(communicator().rank())];
+  const size_t pixelBytes = frame.layout.colorBytes();
+  const bool zbuffer = frame.layout.hasDepth();
+  const auto drawn = [&](int64_t pixel) {
+    if (zbuffer)
+    {
+      return local.depth[pixel] < 1.0f;
+    }
+    const uint8_t* color = local.color + size_t(pixel) * pixelBytes;
+    return std::any_of(color, color + pixelBytes, [](uint8_t byte) { return byte != 0; });
+  };
+  const auto countDrawn = [&](int64_t begin, int64_t end) {
+    uint64_t count = 0;
+    for (int64_t pixel = begin; pixel < end; ++pixel)
+    {
+      count += drawn(pixel) ? 1 : 0;
+    }
+    return count;
+  };
+  uint64_t outside = 0;
+  for (int32_t y = 0; y < local.height; ++y)
+  {
+    const int64_t row = int64_t{ y } * local.width;
+    const RowInterval inside = own.row(y);
+    if (inside.isEmpty())
+    {
+      outside += countDrawn(row, row + local.width);
+      continue;
+    }
+    outside += countDrawn(row, row + inside.x0) + countDrawn(row + inside.x1, row + local.width);
+  }
+  statistics.pixelsOutsideFootprint = outside;
 }
 
 SLICStrategy::SpanRole SLICStrategy::roleOf(const Span& span, int32_t me, int32_t host) const
@@ -121,7 +165,7 @@ SLICStrategy::SpanRole SLICStrategy::roleOf(const Span& span, int32_t me, int32_
 void SLICStrategy::sizeMessages(const PreparedFrame& frame)
 {
   const int me = communicator().rank();
-  const int host = frame.description->hostRank;
+  const int host = frame.description.hostRank;
   const size_t ranks = size_t(communicator().size());
   pieceSendCapacity_.assign(ranks, 0);
   pieceReceiveCapacity_.assign(ranks, 0);
@@ -201,7 +245,7 @@ void SLICStrategy::planAndPack(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const int me = communicator().rank();
-  const int host = frame.description->hostRank;
+  const int host = frame.description.hostRank;
   const size_t ranks = size_t(communicator().size());
   sendCursor_ = pieceSendOffset_;
   resultCursor_ = 0;
@@ -263,7 +307,7 @@ void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, c
   std::sort(orderedCover_.begin(), orderedCover_.end(),
     [&](int32_t a, int32_t b) { return frame.orderPosition[a] < frame.orderPosition[b]; });
 
-  BlendJob job{ spanIndex, uint32_t(pieces_.size()), nullptr, nullptr, me != frame.description->hostRank };
+  BlendJob job{ spanIndex, uint32_t(pieces_.size()), nullptr, nullptr, me != frame.description.hostRank };
   for (int32_t rank : orderedCover_)
   {
     pieces_.push_back(rank == me ? LocalImage : expectSlice(pieceSlots_[rank], span));
@@ -285,8 +329,9 @@ void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, c
   blendJobs_.push_back(job);
 }
 
+// A slice that does not decode, and every later one from that peer, stays null.
 void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std::vector<uint8_t>& buffer,
-  const std::vector<size_t>& offsets, const std::vector<size_t>& received)
+  const std::vector<size_t>& offsets, const std::vector<size_t>& received, Statistics& statistics)
 {
   const auto skip = [](size_t, size_t, const uint8_t*, const float*) {};
   for (size_t peer = 0; peer < slots.size(); ++peer)
@@ -295,8 +340,9 @@ void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std
     const uint8_t* end = cursor + received[peer];
     for (const Slot& slot : slots[peer])
     {
-      const uint8_t* next = checked(codec_.forEachRun(cursor, end, slot.pixels, skip));
-      slices_[slot.slice] = { cursor, next };
+      const uint8_t* next = cursor ? codec_.forEachRun(cursor, end, slot.pixels, skip) : nullptr;
+      recordDecode(next, statistics);
+      slices_[slot.slice] = { next ? cursor : nullptr, next };
       cursor = next;
     }
   }
@@ -319,8 +365,11 @@ void SLICStrategy::blendSpans(const PreparedFrame& frame, const ConstImageView& 
         continue;
       }
       const WireSlice& slice = slices_[piece];
-      checked(accumulatePacked(
-        codec_, slice.begin, slice.end, count, job.color, job.depth, i == 0, &statistics.blendedPixels));
+      if (slice.begin)
+      {
+        recordDecode(accumulatePacked(
+          codec_, slice.begin, slice.end, count, job.color, job.depth, i == 0, &statistics.blendedPixels), statistics);
+      }
     }
   }
 }
@@ -345,10 +394,11 @@ void SLICStrategy::postResult(const PreparedFrame& frame)
     bytes = size_t(out - resultSendBuffer_.data());
   }
   communicator().postSendUpTo(
-    sends_, frame.description->hostRank, ResultTag, resultSendBuffer_.data(), bytes, resultSendCapacity_);
+    sends_, frame.description.hostRank, ResultTag, resultSendBuffer_.data(), bytes, resultSendCapacity_);
 }
 
-void SLICStrategy::assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
+void SLICStrategy::assemble(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const bool depth = frame.layout.hasDepth();
   for (const AssemblyJob& job : assemblyJobs_)
@@ -360,8 +410,12 @@ void SLICStrategy::assemble(const PreparedFrame& frame, const ConstImageView& lo
       continue;
     }
     const WireSlice& slice = slices_[job.source];
-    checked(accumulatePacked(codec_, slice.begin, slice.end, size_t(span.length()), result.colorAt(span.x0, span.y),
-      depth ? result.depthAt(span.x0, span.y) : nullptr, true));
+    if (slice.begin)
+    {
+      recordDecode(accumulatePacked(codec_, slice.begin, slice.end, size_t(span.length()),
+                     result.colorAt(span.x0, span.y), depth ? result.depthAt(span.x0, span.y) : nullptr, true),
+        statistics);
+    }
   }
 }
 

@@ -81,10 +81,11 @@ private:
   void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ImageView& result);
   void postPieces();
   void locate(const std::vector<std::vector<Slot>>& slots, const std::vector<uint8_t>& buffer,
-    const std::vector<size_t>& offsets, const std::vector<size_t>& received);
+    const std::vector<size_t>& offsets, const std::vector<size_t>& received, Statistics& statistics);
   void blendSpans(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics);
   void postResult(const PreparedFrame& frame);
-  void assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
+  void assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics);
+  void countPixelsOutsideFootprint(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics) const;
 
   StrategyOptions options_;
   FrameScheduler scheduler_;

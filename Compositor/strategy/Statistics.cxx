@@ -1,32 +1,53 @@
 #include "strategy/Statistics.h"
 
+#include <algorithm>
+#include <type_traits>
+
 namespace slic
 {
-
-FrameSummary summarize(Communicator& communicator, const Statistics& local, int hostRank)
+namespace
 {
-  const bool isHost = communicator.rank() == hostRank;
-  uint64_t sums[3] = { local.traffic.bytesSent, local.traffic.messagesSent, local.invalidInput.invalidPixels };
-  communicator.allReduceSum(sums, 3);
-  uint64_t maxima[6] = { local.traffic.bytesSent, local.traffic.messagesSent,
-    isHost ? local.traffic.bytesReceived : 0, isHost ? local.spans : 0, local.spans, local.blendedPixels };
-  communicator.allReduceMax(maxima, 6);
-  const PhaseSeconds& s = local.seconds;
-  double seconds[6] = { s.validate, s.schedule, s.exchange, s.blend, s.collect, s.total };
-  communicator.allReduceMax(seconds, 6);
+static_assert(std::is_trivially_copyable<RankFigures>::value, "figures travel as bytes");
 
-  FrameSummary summary;
-  summary.bytesSentTotal = sums[0];
-  summary.messagesTotal = sums[1];
-  summary.invalidPixelsTotal = sums[2];
-  summary.bytesSentMaxRank = maxima[0];
-  summary.messagesMaxRank = maxima[1];
-  summary.bytesIntoHost = maxima[2];
-  summary.spansTotal = maxima[3];
-  summary.spansMaxRank = maxima[4];
-  summary.blendedPixelsMaxRank = maxima[5];
-  summary.maxSeconds = { seconds[0], seconds[1], seconds[2], seconds[3], seconds[4], seconds[5] };
-  return summary;
+PhaseSeconds maxima(const PhaseSeconds& a, const PhaseSeconds& b)
+{
+  return { std::max(a.validate, b.validate), std::max(a.schedule, b.schedule), std::max(a.exchange, b.exchange),
+    std::max(a.blend, b.blend), std::max(a.collect, b.collect), std::max(a.total, b.total) };
+}
+} // namespace
+
+// Gathering, rather than reducing, keeps it to one collective for sums, maxima, the faults and
+// the per-rank phase times alike; the records are 112 bytes a rank.
+void summarize(Communicator& communicator, const Statistics& local, int hostRank, FrameSummary& summary)
+{
+  const RankFigures mine{ local.seconds, local.traffic.bytesSent, local.traffic.messagesSent,
+    local.traffic.bytesReceived, local.spans, local.blendedPixels, local.invalidInput.invalidPixels,
+    local.pixelsOutsideFootprint, local.faults.bits() };
+  std::vector<RankFigures> all = std::move(summary.perRank); // keeps its capacity from frame to frame
+  all.resize(size_t(communicator.size()));
+  communicator.allGather(&mine, sizeof(mine), all.data());
+
+  summary = FrameSummary{};
+  for (int rank = 0; rank < int(all.size()); ++rank)
+  {
+    const RankFigures& r = all[rank];
+    summary.maxSeconds = maxima(summary.maxSeconds, r.seconds);
+    summary.bytesSentTotal += r.bytesSent;
+    summary.bytesSentMaxRank = std::max(summary.bytesSentMaxRank, r.bytesSent);
+    summary.messagesTotal += r.messagesSent;
+    summary.messagesMaxRank = std::max(summary.messagesMaxRank, r.messagesSent);
+    summary.spansMaxRank = std::max(summary.spansMaxRank, r.spans);
+    summary.blendedPixelsMaxRank = std::max(summary.blendedPixelsMaxRank, r.blendedPixels);
+    summary.invalidPixelsTotal += r.invalidPixels;
+    summary.pixelsOutsideFootprintTotal += r.outsideFootprint;
+    summary.faults.add(ProblemSet::fromBits(r.faults), rank);
+    if (rank == hostRank)
+    {
+      summary.bytesIntoHost = r.bytesReceived;
+      summary.spansTotal = r.spans;
+    }
+  }
+  summary.perRank = std::move(all);
 }
 
 } // namespace slic

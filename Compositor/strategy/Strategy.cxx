@@ -8,26 +8,56 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 namespace slic
 {
 
 const Statistics& Strategy::composite(const FrameDescription& frame, const ConstImageView& local, const ImageView& result)
 {
+  const PreparedFrame& prepared = agree(frame, local, result);
+  if (!prepared.verdict.isClean())
+  {
+    throw FrameError(support().name, prepared.verdict);
+  }
+  return compositeAgreed(prepared, local, result);
+}
+
+const PreparedFrame& Strategy::agree(
+  const FrameDescription& frame, const ConstImageView& local, const ImageView& result, ProblemSet callerProblems)
+{
+  const double start = communicator_.now();
+  agreeOnFrame(communicator_, frame, local, result, support(), callerProblems, prepared_);
+  prepared_.agreementSeconds = communicator_.now() - start;
+  return prepared_;
+}
+
+const Statistics& Strategy::compositeAgreed(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
+{
+  const bool recovers = support().fallback && frame.verdict.problems().isWithin(problemsAnotherStrategyAvoids());
+  if (!frame.verdict.isClean() && !recovers)
+  {
+    // Every rank holds the same verdict, so every rank refuses together.
+    throw std::logic_error("SLIC (" + std::string(support().name) + "): compositeAgreed with a frame it cannot composite");
+  }
   statistics_ = {};
   communicator_.resetTraffic();
   const double start = communicator_.now();
-  prepareFrame(communicator_, frame, local, result, support(), prepared_);
-  const double validated = communicator_.now();
-  statistics_.seconds.validate = validated - start;
-  compositeFrame(prepared_, local, result, statistics_);
+  compositeFrame(frame, local, result, statistics_);
   // What the communicator counted, plus what a strategy that talks MPI by other means reported.
   const TrafficCounters& counted = communicator_.traffic();
   statistics_.traffic.bytesSent += counted.bytesSent;
   statistics_.traffic.messagesSent += counted.messagesSent;
   statistics_.traffic.bytesReceived += counted.bytesReceived;
   statistics_.traffic.messagesReceived += counted.messagesReceived;
-  statistics_.seconds.total = communicator_.now() - start;
+  statistics_.seconds.validate = frame.agreementSeconds;
+  statistics_.seconds.total = communicator_.now() - start + statistics_.seconds.validate;
+  statistics_.faults = ProblemSet::fromBits(statistics_.faults.bits() | frame.deferred.bits());
+  summarize(communicator_, statistics_, frame.description.hostRank, summary_);
+  if (!summary_.faults.isClean())
+  {
+    throw FrameError(support().name, summary_.faults);
+  }
   return statistics_;
 }
 

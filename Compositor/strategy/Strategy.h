@@ -2,7 +2,7 @@
 // The one interface every compositing algorithm implements, after IceT's single-image strategies:
 // given the frame description and this rank's image, leave the final image on the host and
 // report what it cost. Strategies keep their scratch buffers across frames.
-#include "strategy/FrameValidation.h"
+#include "strategy/FrameAgreement.h"
 #include "strategy/Statistics.h"
 
 #include <memory>
@@ -23,6 +23,9 @@ struct StrategyOptions
   AssignmentRule assignment = AssignmentRule::Paper; // slic
   bool activePixels = false; // send only non-background pixels (run-length encoded)
   int radixK = 8;            // radix-k's largest round; at least 2
+  // Count the non-background pixels of each rank's image outside its footprint (slic), which
+  // SLIC would not send: a full-image pass that proves the bounds hold what was rendered.
+  bool checkFootprints = false;
 };
 
 class Strategy
@@ -37,10 +40,20 @@ public:
 
   // Collective. On the host rank, result receives the final image (background is transparent
   // black, far depth); elsewhere result is not touched and may be empty. Throws FrameError on
-  // every rank together when the frame is invalid.
+  // every rank together when the frame is invalid (before anything is sent) or when the exchange
+  // failed on some rank (after every message has completed; the host's result is then not an image).
   const Statistics& composite(const FrameDescription& frame, const ConstImageView& local, const ImageView& result);
 
+  // The same in two steps, for a caller that adds problems of its own to the agreement or falls
+  // back to another strategy. agree never throws: the verdict tells. compositeAgreed needs a
+  // clean verdict, or one with only problemsAnotherStrategyAvoids() when this is the reference.
+  const PreparedFrame& agree(const FrameDescription& frame, const ConstImageView& local, const ImageView& result,
+    ProblemSet callerProblems = {});
+  const Statistics& compositeAgreed(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
+
   const Statistics& statistics() const { return statistics_; }
+  // The last frame's figures over every rank, the same on every rank.
+  const FrameSummary& summary() const { return summary_; }
   Communicator& communicator() const { return communicator_; }
 
 protected:
@@ -51,6 +64,7 @@ private:
   Communicator& communicator_;
   PreparedFrame prepared_;
   Statistics statistics_;
+  FrameSummary summary_;
 };
 
 // The strategies by name: "slic", "direct-send", "binary-swap", "radix-k", "reference". Returns

@@ -12,6 +12,9 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindow.h"
 
+#include <Eigen/LU>
+
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <limits>
@@ -20,34 +23,50 @@
 
 namespace
 {
-// Problems only this layer can see, agreed by all ranks like the strategies' own validation.
-enum Problem
-{
-  UnsupportedArray,
-  SizeMismatch,
-  NoRenderer,
-  MissingDepth,
-  VolumeWithoutDepth,
-  BadOption,
-  ProblemCount
-};
+// Problems only this layer can see, agreed by all ranks in the strategy's own agreement.
+const slic::Problem UnsupportedArray = slic::callerProblem(0);
+const slic::Problem SizeMismatch = slic::callerProblem(1);
+const slic::Problem NoRenderer = slic::callerProblem(2);
+const slic::Problem MissingDepth = slic::callerProblem(3);
+const slic::Problem VolumeWithoutDepth = slic::callerProblem(4);
+const slic::Problem BadOption = slic::callerProblem(5);
 
-const char* describe(Problem problem)
+const char* describe(slic::Problem problem)
 {
-  switch (problem)
+  if (problem == UnsupportedArray)
   {
-    case UnsupportedArray:
-      return "pBuf must be an RGBA vtkUnsignedCharArray or vtkFloatArray (RGB unsigned char in z-buffer mode)";
-    case SizeMismatch: return "pBuf's pixel count differs from the renderer's size";
-    case NoRenderer: return "ordered compositing needs SetRenderer (its camera and size describe the images)";
-    case MissingDepth: return "z-buffer compositing needs zBuf with one depth per pixel";
-    case VolumeWithoutDepth:
-      return "the image has colour where it has no depth, as a volume does: nearest-depth compositing would "
-             "drop it; turn OrderedCompositing on, with SetRenderer and SetLocalBounds";
-    case BadOption: return "an option of the compositer is out of range (radix-k's RadixK must be at least 2)";
-    case ProblemCount: break;
+    return "pBuf must be an RGBA vtkUnsignedCharArray or vtkFloatArray (RGB unsigned char in z-buffer mode)";
   }
-  return "unknown problem";
+  if (problem == SizeMismatch)
+  {
+    return "pBuf's pixel count differs from the renderer's size";
+  }
+  if (problem == NoRenderer)
+  {
+    return "ordered compositing needs SetRenderer (its camera and size describe the images)";
+  }
+  if (problem == MissingDepth)
+  {
+    return "z-buffer compositing needs zBuf with one depth per pixel";
+  }
+  if (problem == VolumeWithoutDepth)
+  {
+    return "the image has colour where it has no depth, as a volume does: nearest-depth compositing would "
+           "drop it; turn OrderedCompositing on, with SetRenderer and SetLocalBounds";
+  }
+  if (problem == BadOption)
+  {
+    return "an option of the compositer is out of range (radix-k's RadixK must be at least 2)";
+  }
+  return nullptr;
+}
+
+// What the reference strategy composites just as well: the frame itself is sound.
+slic::ProblemSet problemsTheReferenceAvoids()
+{
+  slic::ProblemSet set = slic::problemsAnotherStrategyAvoids();
+  set.report(BadOption);
+  return set;
 }
 
 bool boundsSet(const double* b)
@@ -96,18 +115,61 @@ std::array<int, 2> imageSize(vtkRenderer* renderer, vtkIdType pixelCount)
   const bool capturedMatches = vtkIdType(captured[0]) * captured[1] == pixelCount;
   return vtkIdType(rounded[0]) * rounded[1] != pixelCount && capturedMatches ? captured : rounded;
 }
+
+// The box a rank stands for in z-buffer mode when it gives no bounds: the whole view frustum,
+// whose footprint is the whole image, since it may have drawn anywhere.
+slic::Box frustumBox(const Eigen::Matrix4d& viewProjection)
+{
+  const Eigen::Matrix4d clipToWorld = viewProjection.inverse();
+  slic::Box box;
+  box.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  box.max = -box.min;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const Eigen::Vector4d clip((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1, 1);
+    const Eigen::Vector4d world = clipToWorld * clip;
+    box.min = box.min.cwiseMin(world.head<3>() / world.w());
+    box.max = box.max.cwiseMax(world.head<3>() / world.w());
+  }
+  return box;
+}
+
+// An image no one could take for a rendering: 16-pixel magenta and black squares.
+void writeErrorPattern(vtkDataArray* pBuf, int width)
+{
+  const int components = pBuf->GetNumberOfComponents();
+  const vtkIdType pixels = pBuf->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < pixels; ++i)
+  {
+    const bool magenta = ((i % std::max(width, 1)) / 16 + (i / std::max(width, 1)) / 16) % 2 == 0;
+    const double rgba[4] = { magenta ? 1.0 : 0.0, 0.0, magenta ? 1.0 : 0.0, 1.0 };
+    for (int c = 0; c < components; ++c)
+    {
+      pBuf->SetComponent(i, c, vtkUnsignedCharArray::SafeDownCast(pBuf) ? 255 * rgba[c] : rgba[c]);
+    }
+  }
+}
 } // namespace
 
 struct vtkSLICStrategyCompositer::Internals
 {
   vtkMultiProcessController* Controller = nullptr; // the communicator's source
   std::unique_ptr<slic::Communicator> Communicator;
-  std::unique_ptr<slic::Strategy> Strategy;
+  std::unique_ptr<slic::Strategy> Strategy;  // null when the options are out of range
+  std::unique_ptr<slic::Strategy> Reference; // the fallback: gathers and blends every image
   vtkMTimeType StrategyTime = 0;
   slic::FrameDescription Frame;
-  std::vector<double> Bounds;      // every rank's six
+  slic::PreparedFrame Fallback;    // a sound frame the chosen strategy could not composite
   std::vector<uint8_t> Expanded;   // RGB input as RGBA
   slic::Image Result;              // the host's final image before it goes into pBuf
+
+  slic::Strategy* CurrentStrategy(vtkSLICStrategyCompositer& self);
+  const slic::FrameDescription& DescribeFrame(const vtkSLICStrategyCompositer& self, const std::array<int, 2>& size);
+  slic::ConstImageView LocalImage(
+    bool ordered, vtkDataArray* pBuf, vtkFloatArray* zBuf, const std::array<int, 2>& size, bool rgb);
+  slic::Strategy* CompositeByReference(vtkSLICStrategyCompositer& self, const slic::PreparedFrame& prepared,
+    const slic::ConstImageView& local, const std::string& reason);
+  void ReadStatistics(vtkSLICStrategyCompositer& self, const slic::Strategy& strategy);
 };
 
 vtkSLICStrategyCompositer::vtkSLICStrategyCompositer(const char* algorithm)
@@ -139,10 +201,30 @@ void vtkSLICStrategyCompositer::SetRenderer(vtkRenderer* renderer)
   this->Modified();
 }
 
+// Nothing thrown below VTK's API escapes into VTK, ParaView or Python: whatever it is, every rank
+// that sees it reports it, and the host's image says so.
 void vtkSLICStrategyCompositer::CompositeBuffer(
   vtkDataArray* pBuf, vtkFloatArray* zBuf, vtkDataArray* vtkNotUsed(pTmp), vtkFloatArray* vtkNotUsed(zTmp))
 {
   this->LastError.clear();
+  this->LastFallbackReason.clear();
+  this->LastFrameStatus = COMPOSITED;
+  try
+  {
+    this->Composite(pBuf, zBuf);
+  }
+  catch (const slic::FrameError& error)
+  {
+    this->Fail(pBuf, error.what());
+  }
+  catch (const std::exception& error)
+  {
+    this->Fail(pBuf, "SLIC (" + this->Algorithm + "): " + error.what());
+  }
+}
+
+bool vtkSLICStrategyCompositer::MakeCommunicator(vtkDataArray* pBuf)
+{
   Internals& in = *this->Internal;
   vtkMPICommunicator* mpi =
     this->Controller ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator()) : nullptr;
@@ -150,120 +232,193 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
   {
     if (!this->Controller || this->Controller->GetNumberOfProcesses() > 1)
     {
-      this->LastError = "SLIC compositers need a vtkMPIController (SetController, or the global controller)";
-      vtkErrorMacro(<< this->LastError);
+      this->Fail(pBuf, "SLIC compositers need a vtkMPIController (SetController, or the global controller)");
     }
-    return; // one process: its image is already the final one
+    return false; // one process: its image is already the final one
   }
   if (in.Controller != this->Controller || !in.Communicator)
   {
+    in.Strategy.reset();
+    in.Reference.reset();
     in.Communicator = std::make_unique<slic::Communicator>(*mpi->GetMPIComm()->GetHandle());
     in.Controller = this->Controller;
-    in.Strategy.reset();
+    in.Reference = slic::createStrategy("reference", *in.Communicator);
   }
-  slic::Communicator& comm = *in.Communicator;
-  bool badOption = false;
-  if (!in.Strategy || in.StrategyTime < this->GetMTime())
+  return true;
+}
+
+// A strategy for the current options, or null (BadOption) when they are out of range.
+slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStrategyCompositer& self)
+{
+  if (this->StrategyTime < self.GetMTime())
   {
     slic::StrategyOptions options;
-    options.activePixels = this->ActivePixelEncoding;
-    options.radixK = this->GetRadixK();
-    options.assignment = this->GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
+    options.activePixels = self.ActivePixelEncoding;
+    options.radixK = self.GetRadixK();
+    options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
+    options.checkFootprints = self.FootprintCheck;
+    this->StrategyTime = self.GetMTime();
     try
     {
-      in.Strategy = slic::createStrategy(this->Algorithm, comm, options);
-      in.StrategyTime = this->GetMTime();
+      this->Strategy = slic::createStrategy(self.Algorithm, *this->Communicator, options);
     }
     catch (const std::invalid_argument&)
     {
-      in.Strategy.reset();
-      badOption = true;
+      this->Strategy.reset();
     }
   }
+  return this->Strategy.get();
+}
 
-  // Local checks, then one allreduce so that every rank fails together or not at all.
+void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBuf)
+{
+  if (!this->MakeCommunicator(pBuf))
+  {
+    return;
+  }
+  Internals& in = *this->Internal;
+  slic::Strategy* strategy = in.CurrentStrategy(*this);
+  slic::ProblemSet problems;
+  if (!strategy)
+  {
+    problems.report(BadOption);
+  }
   const bool ordered = this->OrderedCompositing;
   auto* bytes = vtkUnsignedCharArray::SafeDownCast(pBuf);
   auto* floats = vtkFloatArray::SafeDownCast(pBuf);
   const int components = pBuf ? pBuf->GetNumberOfComponents() : 0;
   const vtkIdType pixels = pBuf ? pBuf->GetNumberOfTuples() : 0;
   const bool rgb = bytes && components == 3 && !ordered;
-  std::array<uint64_t, ProblemCount> problems{};
-  const uint64_t mark = std::numeric_limits<uint64_t>::max() - uint64_t(comm.rank());
   if (!(bytes || floats) || !(components == 4 || rgb))
   {
-    problems[UnsupportedArray] = mark;
+    problems.report(UnsupportedArray);
   }
-  int width = 0, height = 0;
-  if (this->Renderer)
+  const std::array<int, 2> size = this->ImageSize(pixels);
+  if (this->Renderer && vtkIdType(size[0]) * size[1] != pixels)
   {
-    const std::array<int, 2> size = imageSize(this->Renderer, pixels);
-    width = size[0];
-    height = size[1];
-    problems[SizeMismatch] = vtkIdType(width) * height == pixels ? 0 : mark;
+    problems.report(SizeMismatch);
+  }
+  if (ordered && !this->Renderer)
+  {
+    problems.report(NoRenderer);
+  }
+  const bool depthUsable = zBuf && zBuf->GetNumberOfTuples() >= pixels;
+  if (!ordered && !depthUsable)
+  {
+    problems.report(MissingDepth);
+  }
+  if (!ordered && depthUsable && bytes && components == 4 && colorWithoutDepth(bytes, zBuf))
+  {
+    problems.report(VolumeWithoutDepth);
+  }
+
+  const slic::FrameDescription& frame = in.DescribeFrame(*this, size);
+  const bool usable = !problems.has(UnsupportedArray) && !problems.has(SizeMismatch) && !problems.has(MissingDepth);
+  const slic::ConstImageView local = in.LocalImage(ordered, usable ? pBuf : nullptr, zBuf, size, rgb);
+  const bool isHost = in.Communicator->rank() == this->HostRank;
+  in.Result.resize(local.format, isHost ? size[0] : 0, isHost ? size[1] : 0, !ordered);
+
+  slic::Strategy& agreeing = strategy ? *strategy : *in.Reference;
+  const slic::PreparedFrame& prepared = agreeing.agree(frame, local, in.Result.view(), problems);
+  slic::Strategy* composited = &agreeing;
+  if (!prepared.verdict.isClean())
+  {
+    if (!prepared.verdict.problems().isWithin(problemsTheReferenceAvoids()))
+    {
+      this->Fail(pBuf, slic::FrameError(this->Algorithm, prepared.verdict, describe).what());
+      return;
+    }
+    composited = in.CompositeByReference(*this, prepared, local, prepared.verdict.describe(describe));
   }
   else
   {
-    // Any shape will do when every rank covers the whole image: rows as near square as divide.
-    height = 1;
-    for (vtkIdType rows = 1; rows * rows <= pixels; ++rows)
+    try
     {
-      height = pixels % rows == 0 ? int(rows) : height;
+      strategy->compositeAgreed(prepared, local, in.Result.view());
     }
-    width = int(pixels / std::max(height, 1));
-  }
-  problems[NoRenderer] = ordered && !this->Renderer ? mark : 0;
-  const bool depthUsable = zBuf && zBuf->GetNumberOfTuples() >= pixels;
-  problems[MissingDepth] = !ordered && !depthUsable ? mark : 0;
-  if (!ordered && depthUsable && bytes && components == 4 && colorWithoutDepth(bytes, zBuf))
-  {
-    problems[VolumeWithoutDepth] = mark;
-  }
-  problems[BadOption] = badOption ? mark : 0;
-  comm.allReduceMax(problems.data(), ProblemCount);
-
-  // Every rank's bounds, in every mode, so that the collectives match even when ranks disagree
-  // about the mode (the strategy's validation then reports it).
-  in.Bounds.resize(6 * size_t(comm.size()));
-  comm.allGather(this->LocalBounds, 6 * sizeof(double), in.Bounds.data());
-
-  for (int p = 0; p < ProblemCount; ++p)
-  {
-    if (problems[p] != 0)
+    catch (const slic::FrameError& error)
     {
-      this->LastError += this->LastError.empty() ? "SLIC (" + this->Algorithm + "): " : "; ";
-      this->LastError += std::string(describe(Problem(p))) + " (first on rank " +
-        std::to_string(std::numeric_limits<uint64_t>::max() - problems[p]) + ")";
+      if (!error.verdict().problems().isWithin(problemsTheReferenceAvoids()))
+      {
+        throw;
+      }
+      composited = in.CompositeByReference(*this, prepared, local, error.verdict().describe(describe));
     }
   }
-  if (!this->LastError.empty())
+  in.ReadStatistics(*this, *composited);
+  if (isHost)
   {
-    vtkErrorMacro(<< this->LastError);
-    return;
+    this->WriteResult(pBuf, zBuf, rgb);
   }
+}
 
-  slic::FrameDescription& frame = in.Frame;
-  frame.width = width;
-  frame.height = height;
-  frame.mode = ordered ? slic::CompositeMode::Over : slic::CompositeMode::ZBuffer;
-  frame.hostRank = this->HostRank;
-  frame.marginPixels = this->MarginPixels;
-  frame.bounds.assign(size_t(comm.size()), slic::Box{});
-  bool everyRankHasBounds = true;
-  for (int rank = 0; rank < comm.size(); ++rank)
+// The chosen strategy could not composite a sound frame: the reference can, from the same
+// agreement (the host's camera and every rank's bounds). Warned once per compositer.
+slic::Strategy* vtkSLICStrategyCompositer::Internals::CompositeByReference(vtkSLICStrategyCompositer& self,
+  const slic::PreparedFrame& prepared, const slic::ConstImageView& local, const std::string& reason)
+{
+  this->Fallback = prepared;
+  this->Fallback.verdict = slic::Verdict();
+  this->Reference->compositeAgreed(this->Fallback, local, this->Result.view());
+  self.LastFrameStatus = FELL_BACK;
+  self.LastFallbackReason = "SLIC (" + self.Algorithm + "): composited by the reference strategy instead: " + reason;
+  ++self.FallbackCount;
+  if (!self.WarnedOfFallback)
   {
-    const double* b = in.Bounds.data() + 6 * rank;
-    everyRankHasBounds = everyRankHasBounds && boundsSet(b);
-    if (boundsSet(b))
-    {
-      frame.bounds[rank].min = Eigen::Vector3d(b[0], b[2], b[4]);
-      frame.bounds[rank].max = Eigen::Vector3d(b[1], b[3], b[5]);
-    }
+    self.WarnedOfFallback = true;
+    vtkWarningWithObjectMacro(&self, << self.LastFallbackReason);
   }
-  if (this->Renderer && (ordered || everyRankHasBounds))
+  return this->Reference.get();
+}
+
+void vtkSLICStrategyCompositer::Fail(vtkDataArray* pBuf, const std::string& error)
+{
+  this->LastError = error;
+  this->LastFrameStatus = FAILED;
+  vtkErrorMacro(<< this->LastError);
+  // Without a controller no rank knows whether it is the host, so every rank marks its image.
+  const bool isHost = this->Internal->Communicator ? this->Internal->Communicator->rank() == this->HostRank
+    : this->Controller                             ? this->Controller->GetLocalProcessId() == this->HostRank
+                                                   : true;
+  if (isHost && pBuf && pBuf->GetNumberOfComponents() >= 3 &&
+    (vtkUnsignedCharArray::SafeDownCast(pBuf) || vtkFloatArray::SafeDownCast(pBuf)))
   {
-    vtkMatrix4x4* m = this->Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-      this->Renderer->GetTiledAspectRatio(), -1, 1);
+    writeErrorPattern(pBuf, this->ImageSize(pBuf->GetNumberOfTuples())[0]);
+  }
+}
+
+std::array<int, 2> vtkSLICStrategyCompositer::ImageSize(vtkIdType pixels) const
+{
+  if (this->Renderer)
+  {
+    return imageSize(this->Renderer, pixels);
+  }
+  // Any shape will do when every rank covers the whole image: rows as near square as divide.
+  int height = 1;
+  for (vtkIdType rows = 1; rows * rows <= pixels; ++rows)
+  {
+    height = pixels % rows == 0 ? int(rows) : height;
+  }
+  return { int(pixels / std::max(height, 1)), height };
+}
+
+// This rank's description: its own camera and box; the agreement makes the host's camera the
+// frame's and gathers every box.
+const slic::FrameDescription& vtkSLICStrategyCompositer::Internals::DescribeFrame(
+  const vtkSLICStrategyCompositer& self, const std::array<int, 2>& size)
+{
+  slic::FrameDescription& frame = this->Frame;
+  frame.width = size[0];
+  frame.height = size[1];
+  frame.mode = self.OrderedCompositing ? slic::CompositeMode::Over : slic::CompositeMode::ZBuffer;
+  frame.hostRank = self.HostRank;
+  frame.marginPixels = self.MarginPixels;
+  frame.boundsScope = slic::FrameDescription::BoundsScope::ThisRank;
+  frame.viewProjection.setIdentity();
+  if (self.Renderer)
+  {
+    vtkMatrix4x4* m = self.Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+      self.Renderer->GetTiledAspectRatio(), -1, 1);
     for (int i = 0; i < 4; ++i)
     {
       for (int j = 0; j < 4; ++j)
@@ -272,31 +427,44 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
       }
     }
   }
-  else
+  const double* b = self.LocalBounds;
+  slic::Box box;
+  if (boundsSet(b))
   {
-    // Without a camera, or without every rank's bounds, each rank may have drawn anywhere.
-    frame.viewProjection.setIdentity();
-    for (slic::Box& box : frame.bounds)
-    {
-      box.min = Eigen::Vector3d::Constant(-1.0);
-      box.max = Eigen::Vector3d::Constant(1.0);
-    }
+    box.min = Eigen::Vector3d(b[0], b[2], b[4]);
+    box.max = Eigen::Vector3d(b[1], b[3], b[5]);
   }
+  else if (!self.OrderedCompositing && frame.viewProjection.allFinite() && frame.viewProjection.determinant() != 0.0)
+  {
+    box = frustumBox(frame.viewProjection);
+  }
+  frame.bounds.assign(1, box);
+  return frame;
+}
 
+// pBuf as the strategies see it; an empty image when pBuf is unusable (the agreement reports it).
+slic::ConstImageView vtkSLICStrategyCompositer::Internals::LocalImage(
+  bool ordered, vtkDataArray* pBuf, vtkFloatArray* zBuf, const std::array<int, 2>& size, bool rgb)
+{
   slic::ConstImageView local;
-  local.format = floats ? slic::PixelFormat::RGBA32F : slic::PixelFormat::RGBA8;
-  local.width = width;
-  local.height = height;
+  local.format = vtkFloatArray::SafeDownCast(pBuf) ? slic::PixelFormat::RGBA32F : slic::PixelFormat::RGBA8;
+  if (!pBuf)
+  {
+    return local;
+  }
+  local.width = size[0];
+  local.height = size[1];
+  const vtkIdType pixels = pBuf->GetNumberOfTuples();
   if (rgb)
   {
-    in.Expanded.resize(size_t(pixels) * 4);
-    const unsigned char* source = bytes->GetPointer(0);
+    this->Expanded.resize(size_t(pixels) * 4);
+    const unsigned char* source = static_cast<unsigned char*>(pBuf->GetVoidPointer(0));
     for (vtkIdType i = 0; i < pixels; ++i)
     {
-      std::memcpy(&in.Expanded[4 * i], source + 3 * i, 3);
-      in.Expanded[4 * i + 3] = 255;
+      std::memcpy(&this->Expanded[4 * i], source + 3 * i, 3);
+      this->Expanded[4 * i + 3] = 255;
     }
-    local.color = in.Expanded.data();
+    local.color = this->Expanded.data();
   }
   else
   {
@@ -308,36 +476,32 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
     local.depth = zBuf->GetPointer(0);
     local.depthCount = size_t(zBuf->GetNumberOfTuples());
   }
-  const bool isHost = comm.rank() == this->HostRank;
-  in.Result.resize(local.format, isHost ? width : 0, isHost ? height : 0, !ordered);
+  return local;
+}
 
-  try
+void vtkSLICStrategyCompositer::Internals::ReadStatistics(
+  vtkSLICStrategyCompositer& self, const slic::Strategy& strategy)
+{
+  const slic::FrameSummary& summary = strategy.summary();
+  self.CompositeTime = summary.maxSeconds.total;
+  self.ScheduleTime = summary.maxSeconds.schedule;
+  self.ExchangeTime = summary.maxSeconds.exchange;
+  self.BlendTime = summary.maxSeconds.blend;
+  self.CollectTime = summary.maxSeconds.collect;
+  self.BytesSent = strategy.statistics().traffic.bytesSent;
+  self.MessagesSent = strategy.statistics().traffic.messagesSent;
+  self.BytesSentTotal = summary.bytesSentTotal;
+  self.MessagesTotal = summary.messagesTotal;
+  self.BytesIntoHost = summary.bytesIntoHost;
+  self.InvalidPixels = summary.invalidPixelsTotal;
+  self.PixelsOutsideFootprint = summary.pixelsOutsideFootprintTotal;
+  if (self.PixelsOutsideFootprint > 0 && !self.WarnedOfPixelsOutsideFootprint)
   {
-    const slic::Statistics& statistics = in.Strategy->composite(frame, local, in.Result.view());
-    const slic::FrameSummary summary = slic::summarize(comm, statistics, this->HostRank);
-    this->CompositeTime = summary.maxSeconds.total;
-    this->ScheduleTime = summary.maxSeconds.schedule;
-    this->ExchangeTime = summary.maxSeconds.exchange;
-    this->BlendTime = summary.maxSeconds.blend;
-    this->CollectTime = summary.maxSeconds.collect;
-    this->BytesSent = statistics.traffic.bytesSent;
-    this->MessagesSent = statistics.traffic.messagesSent;
-    this->BytesSentTotal = summary.bytesSentTotal;
-    this->MessagesTotal = summary.messagesTotal;
-    this->BytesIntoHost = summary.bytesIntoHost;
-    this->InvalidPixels = summary.invalidPixelsTotal;
+    self.WarnedOfPixelsOutsideFootprint = true;
+    vtkWarningWithObjectMacro(&self, << "SLIC (" << self.Algorithm << "): " << self.PixelsOutsideFootprint
+                    << " drawn pixels lie outside their rank's footprint and were not composited: the bounds "
+                       "do not hold what was rendered (raise MarginPixels or fix the bounds)");
   }
-  catch (const slic::FrameError& error)
-  {
-    this->LastError = error.what();
-    vtkErrorMacro(<< this->LastError);
-    return;
-  }
-  if (!isHost)
-  {
-    return;
-  }
-  this->WriteResult(pBuf, zBuf, rgb);
 }
 
 // In z-buffer mode a pixel no rank drew on (SLIC sends nothing there) keeps the host's own pixel:

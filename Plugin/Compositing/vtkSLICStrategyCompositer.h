@@ -16,9 +16,25 @@
  *   An image with colour but no depth in z-buffer mode is refused with an error, since nearest-
  *   depth compositing would silently drop the volume.
  *
- * Errors (a bad array, sizes that differ between ranks, a missing renderer, any problem the
- * strategy's own validation finds) are agreed by all ranks before any pixel moves: every rank
- * reports the same message through vtkErrorMacro and GetLastError, and pBuf is left untouched.
+ * One camera for every rank: each rank passes its own renderer's camera, and the host's is the
+ * one every rank schedules with, so cameras that agree only to rounding (as ParaView delivers
+ * them after vtkCamera::Elevation) composite correctly. A rank whose camera is really different
+ * (a block's corner more than 0.01 pixel away) rendered another view: that is an error.
+ *
+ * Every call ends in one of three states (GetLastFrameStatus), the same on every rank:
+ * - COMPOSITED: the chosen strategy composited the frame.
+ * - FELL_BACK: it could not (an option out of range, a message that did not decode), but the
+ *   frame was sound, so the reference strategy (gather and blend in visibility order)
+ *   composited it; the image is correct. GetLastFallbackReason says why; the first fallback of a
+ *   compositer is also a warning, and GetFallbackCount counts them.
+ * - FAILED: no correct image exists (a bad array, sizes that differ between ranks, a missing
+ *   renderer, overlapping bounds, a stale camera...). Every rank reports the same message
+ *   through vtkErrorMacro and GetLastError, and the host's pBuf is overwritten with a magenta
+ *   and black checkerboard, so a failed frame can never pass for a rendering.
+ * Problems are agreed in the collective the frame makes anyway; nothing thrown inside escapes.
+ *
+ * With FootprintCheck on, SLIC counts the drawn pixels that lie outside their rank's footprint
+ * (GetPixelsOutsideFootprint), which it would not composite, and warns the first time.
  *
  * After each call the last frame's statistics are readable on every rank.
  */
@@ -28,6 +44,7 @@
 #include "SLICCompositingModule.h" // for the export macro
 #include "vtkCompositer.h"
 
+#include <array>  // for std::array
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
@@ -93,6 +110,17 @@ public:
 
   ///@{
   /**
+   * Count, in every frame, the drawn pixels of each rank's image outside the footprint of its
+   * bounds (SLIC only: the other strategies send every pixel). A full pass over the image; it
+   * proves the bounds hold what was rendered. Default off.
+   */
+  vtkSetMacro(FootprintCheck, bool);
+  vtkGetMacro(FootprintCheck, bool);
+  vtkBooleanMacro(FootprintCheck, bool);
+  ///@}
+
+  ///@{
+  /**
    * The rank that receives the final image. Default 0, as vtkCompositer's contract has it.
    */
   vtkSetMacro(HostRank, int);
@@ -121,12 +149,26 @@ public:
   vtkGetMacro(MessagesSent, vtkTypeUInt64);
   vtkGetMacro(MessagesTotal, vtkTypeUInt64);
   vtkGetMacro(InvalidPixels, vtkTypeUInt64);
+  vtkGetMacro(PixelsOutsideFootprint, vtkTypeUInt64);
   ///@}
 
+  enum FrameStatus
+  {
+    COMPOSITED = 0,
+    FELL_BACK = 1,
+    FAILED = 2
+  };
+
+  ///@{
   /**
-   * The last call's error, the same on every rank, or an empty string after a success.
+   * How the last call ended (one of FrameStatus), its error (empty unless FAILED) and why it fell
+   * back (empty unless FELL_BACK), the same on every rank; and how many calls fell back so far.
    */
+  vtkGetMacro(LastFrameStatus, int);
   const char* GetLastError() const { return this->LastError.c_str(); }
+  const char* GetLastFallbackReason() const { return this->LastFallbackReason.c_str(); }
+  vtkGetMacro(FallbackCount, vtkTypeUInt64);
+  ///@}
 
 protected:
   explicit vtkSLICStrategyCompositer(const char* algorithm);
@@ -143,21 +185,28 @@ protected:
   bool ActivePixelEncoding = false;
   int MarginPixels = 1;
   int HostRank = 0;
+  bool FootprintCheck = false;
 
   double CompositeTime = 0, ScheduleTime = 0, ExchangeTime = 0, BlendTime = 0, CollectTime = 0;
   vtkTypeUInt64 BytesSent = 0, BytesSentTotal = 0, BytesIntoHost = 0, MessagesSent = 0, MessagesTotal = 0;
-  vtkTypeUInt64 InvalidPixels = 0;
+  vtkTypeUInt64 InvalidPixels = 0, PixelsOutsideFootprint = 0, FallbackCount = 0;
+  int LastFrameStatus = COMPOSITED;
 
 private:
   vtkSLICStrategyCompositer(const vtkSLICStrategyCompositer&) = delete;
   void operator=(const vtkSLICStrategyCompositer&) = delete;
 
+  bool MakeCommunicator(vtkDataArray* pBuf);
+  void Composite(vtkDataArray* pBuf, vtkFloatArray* zBuf);
+  std::array<int, 2> ImageSize(vtkIdType pixels) const;
+  void Fail(vtkDataArray* pBuf, const std::string& error);
   void WriteResult(vtkDataArray* pBuf, vtkFloatArray* zBuf, bool rgb);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
   std::string Algorithm;
-  std::string LastError;
+  std::string LastError, LastFallbackReason;
+  bool WarnedOfFallback = false, WarnedOfPixelsOutsideFootprint = false;
 };
 
 #endif

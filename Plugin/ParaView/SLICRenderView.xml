@@ -38,6 +38,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="FootprintCheck"
+                         command="SetFootprintCheck"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Count, every frame, the drawn pixels that lie outside their rank's footprint and so
+          would not be composited (a full pass over each rank's image), and warn the first time.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="LastCompositeTime"
                             command="GetLastCompositeTime"
                             information_only="1"
@@ -77,6 +89,38 @@
           The last frame's compositing error, the same on every rank; empty after a success.
         </Documentation>
       </StringVectorProperty>
+
+      <IntVectorProperty name="LastFrameStatus"
+                         command="GetLastFrameStatus"
+                         information_only="1"
+                         panel_visibility="advanced">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          How the last frame ended: 0 composited; 1 composited by the reference strategy because
+          the chosen one could not (the image is right); 2 failed (the image is a magenta and
+          black checkerboard, and LastCompositingError says why).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IdTypeVectorProperty name="FallbackCount"
+                            command="GetFallbackCount"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Frames this view composited by the reference strategy because the chosen one could not.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <IdTypeVectorProperty name="LastPixelsOutsideFootprint"
+                            command="GetLastPixelsOutsideFootprint"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          With FootprintCheck on: drawn pixels of the last frame outside their rank's footprint.
+        </Documentation>
+      </IdTypeVectorProperty>
 
       <IntVectorProperty name="CompositesInParallel"
                          command="GetCompositesInParallel"

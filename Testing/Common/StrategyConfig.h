@@ -23,6 +23,7 @@ struct StrategyConfig
 };
 
 // Every compositing strategy, dense and active-pixel encoded; radix-k also at k = 2 and k = 3.
+// Tests count pixels outside the footprints always.
 inline std::vector<StrategyConfig> allStrategyConfigs()
 {
   std::vector<StrategyConfig> configs;
@@ -32,10 +33,12 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
     {
       StrategyOptions options;
       options.activePixels = activePixels;
+      options.checkFootprints = true;
       configs.push_back({ name, options });
     }
     StrategyOptions hostAware;
     hostAware.activePixels = activePixels;
+    hostAware.checkFootprints = true;
     hostAware.assignment = AssignmentRule::HostAware;
     configs.push_back({ "slic", hostAware });
     for (const int k : { 2, 3 })

@@ -5,6 +5,7 @@ set(mpi_tests
   TestBadInput
   TestSLICTraffic
   TestStrategyTraffic
+  TestCameraAgreement
 )
 foreach(test IN LISTS mpi_tests)
   add_executable(${test} ${test}.cxx MPITestMain.cxx)

@@ -77,8 +77,10 @@ std::vector<BadCase> badCases()
       [](Inputs& in, int, int ranks) { in.frame.hostRank = ranks; } },
     { "a negative margin", "the footprint margin must not be negative",
       [](Inputs& in, int, int) { in.frame.marginPixels = -1; } },
-    { "the last rank's camera differs", "ranks disagree about the frame description",
-      [](Inputs& in, int rank, int ranks) { in.frame.viewProjection(0, 0) *= rank == ranks - 1 ? 1.0001 : 1.0; }, 2 },
+    { "the last rank's camera is another view", "camera differs from the host's",
+      [](Inputs& in, int rank, int ranks) { in.frame.viewProjection(0, 0) *= rank == ranks - 1 ? 1.05 : 1.0; }, 2 },
+    { "the last rank's bounds differ", "ranks disagree about the ranks' bounds",
+      [](Inputs& in, int rank, int ranks) { in.frame.bounds[0].max.x() += rank == ranks - 1 ? 1e-9 : 0.0; }, 2 },
     { "the last rank's host differs", "ranks disagree about the frame description",
       [](Inputs& in, int rank, int ranks) { in.frame.hostRank = rank == ranks - 1 ? 1 : 0; }, 2 },
     { "the host's result of the wrong size", "the host's result image must match",
@@ -191,7 +193,7 @@ TEST(BadInput, InvalidPixelsAreCountedWithTheFirstPosition)
   {
     const Statistics& statistics = candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
     const PixelAudit audit = statistics.invalidInput;
-    const FrameSummary summary = summarize(comm, statistics, 0);
+    const FrameSummary& summary = candidate.strategy->summary();
     EXPECT_EQ(summary.invalidPixelsTotal, 3u) << candidate.config.label();
     EXPECT_EQ(audit.invalidPixels, comm.rank() == spoiler ? 3u : 0u) << candidate.config.label();
     EXPECT_EQ(audit.firstInvalid, comm.rank() == spoiler ? first : -1) << candidate.config.label();

@@ -116,7 +116,7 @@ void compositeAndCheck(Communicator& comm, SceneFrame& scene, const StrategyConf
 {
   auto strategy = createStrategy(config.name, comm, config.options);
   const Statistics& statistics = strategy->composite(scene.frame, scene.local.view(), scene.result.view());
-  const FrameSummary summary = summarize(comm, statistics, scene.frame.hostRank);
+  const FrameSummary& summary = strategy->summary();
   if (comm.rank() == scene.frame.hostRank)
   {
     EXPECT_LE(worstError(scene.result, comm.size()), 1e-5) << config.label() << ", " << scene.describe();

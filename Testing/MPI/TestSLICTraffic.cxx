@@ -89,7 +89,7 @@ TEST(SLICTraffic, CountsEqualTheSchedulesPredictionAndRespectTheBounds)
       const int emptyRanks = view == 3 && comm.size() > 2 ? 1 : 0;
       SceneFrame scene(comm, 203 + view, 157, format, view, emptyRanks, host);
       const Statistics& statistics = slic.composite(scene.frame, scene.local.view(), scene.result.view());
-      const FrameSummary summary = summarize(comm, statistics, host);
+      const FrameSummary& summary = slic.summary();
       if (comm.rank() == host)
       {
         const size_t pixelBytes = colorBytesPerPixel(format);
@@ -137,10 +137,10 @@ TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
         {
           pixels.color[i] = pixels.color[i] ? pixels.color[i] : uint8_t(1 + i % 5);
         }
-        const FrameSummary summary =
-          summarize(comm, slic.composite(scene.frame, scene.local.view(), scene.result.view()), host);
-        const FrameSummary paperSummary =
-          summarize(comm, paper.composite(scene.frame, scene.local.view(), scene.result.view()), host);
+        slic.composite(scene.frame, scene.local.view(), scene.result.view());
+        paper.composite(scene.frame, scene.local.view(), scene.result.view());
+        const FrameSummary& summary = slic.summary();
+        const FrameSummary& paperSummary = paper.summary();
         if (comm.rank() != host)
         {
           continue;

@@ -33,6 +33,9 @@ def check_statistics(checks, view, what, ranks):
     stats = pv_scene.statistics(view)
     checks.expect(stats["error"] == "", f"{what}: no compositing error ({stats['error']!r})")
     checks.expect(stats["parallel"] == 1, f"{what}: the view composites in parallel")
+    checks.expect(stats["status"] == 0 and stats["outside_footprint"] == 0,
+                  f"{what}: composited by the chosen strategy (status {stats['status']}), "
+                  f"{stats['outside_footprint']} drawn pixels outside the footprints")
     checks.expect(stats["bytes"] > 0 and stats["into_host"] > 0 and stats["time"] > 0,
                   f"{what}: {stats['bytes']} bytes sent, {stats['into_host']} into the host on {ranks} ranks"
                   f" in {stats['time']:.4f} s")

@@ -32,6 +32,8 @@ def new_view(kind):
     view.ViewSize = SIZE
     view.OrientationAxesVisibility = 0
     view.Background = [0.32, 0.34, 0.43]
+    if view.GetProperty("FootprintCheck") is not None:
+        view.FootprintCheck = 1  # every test proves the cuts hold what each rank drew
     return view
 
 
@@ -86,6 +88,9 @@ def statistics(view):
         "into_host": view.GetPropertyValue("LastBytesIntoHost"),
         "error": view.GetPropertyValue("LastCompositingError"),
         "parallel": view.GetPropertyValue("CompositesInParallel"),
+        "status": view.GetPropertyValue("LastFrameStatus"),
+        "fallbacks": view.GetPropertyValue("FallbackCount"),
+        "outside_footprint": view.GetPropertyValue("LastPixelsOutsideFootprint"),
     }
 
 

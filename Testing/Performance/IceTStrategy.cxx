@@ -44,7 +44,7 @@ protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override
   {
-    const FrameDescription& d = *frame.description;
+    const FrameDescription& d = frame.description;
     const bool ordered = d.mode == CompositeMode::Over;
     icetSetContext(context_);
     icetResetTiles();

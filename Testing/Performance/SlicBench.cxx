@@ -64,7 +64,7 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
   Measurement m;
   m.seconds = median(times);
   m.scheduleSeconds = median(scheduleTimes);
-  m.summary = summarize(comm, strategy.statistics(), frame.hostRank);
+  m.summary = strategy.summary();
   const TrafficCounters& traffic = strategy.statistics().traffic;
   uint64_t received[2] = { traffic.bytesReceived, traffic.messagesReceived };
   comm.allReduceMax(received, 2);

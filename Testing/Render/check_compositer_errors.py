@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """The VTK compositers' own checks and their z-buffer drop-in use, without rendering.
 
-Under mpiexec: every rank makes a synthetic RGBA image with depth. Bad calls (an out-of-range
-option, an array of the wrong kind, ordered compositing without a renderer) must fail on every
-rank with the same message and leave pBuf untouched; the valid call after them must give, on rank
-0, the nearest-depth merge that numpy computes from every rank's image.
+Under mpiexec: every rank makes a synthetic RGBA image with depth. Bad calls (an array of the
+wrong kind, ordered compositing without a renderer) must fail on every rank with the same message,
+status FAILED, and an image on rank 0 that cannot pass for a rendering (the magenta and black
+checkerboard), leaving the other ranks' pBuf alone. An out-of-range option leaves a sound frame,
+so it must fall back to the reference strategy on every rank (status FELL_BACK, the reason given)
+and still give the right image. Every valid call must give, on rank 0, the nearest-depth merge
+that numpy computes from every rank's image.
 """
 import sys
 
@@ -44,15 +47,38 @@ def main():
     failures = []
     color, depth = synthetic(rank)
 
-    def expect_error(name, compositer, pbuf, zbuf, text):
+    everyone = comm.gather((color, depth), root=0)
+
+    def expect_merge(name, compositer, pbuf, zbuf):
+        if rank != 0:
+            return
+        depths = numpy.stack([d for _, d in everyone])
+        colors = numpy.stack([c for c, _ in everyone])
+        nearest = depths.argmin(axis=0)
+        expected_color = colors[nearest, numpy.arange(depths.shape[1])]
+        if not numpy.array_equal(vtk_to_numpy(pbuf), expected_color):
+            failures.append(f"{name}: the composited colour is not the nearest-depth merge")
+        if not numpy.array_equal(vtk_to_numpy(zbuf), depths.min(axis=0)):
+            failures.append(f"{name}: the composited depth is not the nearest depth")
+        if ranks > 1 and compositer.GetBytesIntoHost() == 0:
+            failures.append(f"{name}: no bytes reached the host")
+
+    def expect_error(name, compositer, pbuf, zbuf, text, marked_on_every_rank=False):
+        host = rank == 0 or marked_on_every_rank
         before = vtk_to_numpy(pbuf).copy()
         compositer.SetGlobalWarningDisplay(0)
         compositer.CompositeBuffer(pbuf, zbuf, vtkUnsignedCharArray(), vtkFloatArray())
         error = compositer.GetLastError()
         if text not in error:
             failures.append(f"rank {rank}, {name}: expected '{text}', got '{error}'")
-        if not numpy.array_equal(before, vtk_to_numpy(pbuf)):
-            failures.append(f"rank {rank}, {name}: the failed call changed pBuf")
+        if compositer.GetLastFrameStatus() != compositer.FAILED:
+            failures.append(f"rank {rank}, {name}: status {compositer.GetLastFrameStatus()}, not FAILED")
+        after = vtk_to_numpy(pbuf)
+        if not host and not numpy.array_equal(before, after):
+            failures.append(f"rank {rank}, {name}: the failed call changed a non-host pBuf")
+        if host and after.shape[-1] >= 3 and not (tuple(after[0][:3]) == (255, 0, 255)
+                                                       and tuple(after[16][:3]) == (0, 0, 0)):
+            failures.append(f"{name}: the host's pBuf is not the error checkerboard: {after[0]}, {after[16]}")
         messages = comm.allgather(error)
         if len(set(messages)) != 1:
             failures.append(f"{name}: ranks report different errors: {messages}")
@@ -60,18 +86,25 @@ def main():
     radix = slic.vtkRadixKCompositer()
     radix.SetController(controller)
     radix.SetRadixK(1)
-    expect_error("RadixK 1", radix, *arrays(color, depth), "RadixK must be at least 2")
+    radix.SetGlobalWarningDisplay(0)
+    pbuf, zbuf = arrays(color, depth)
+    radix.CompositeBuffer(pbuf, zbuf, vtkUnsignedCharArray(), vtkFloatArray())
+    if radix.GetLastFrameStatus() != radix.FELL_BACK or radix.GetLastError() or \
+            "RadixK must be at least 2" not in radix.GetLastFallbackReason() or radix.GetFallbackCount() != 1:
+        failures.append(f"rank {rank}, RadixK 1: expected a fallback, got status {radix.GetLastFrameStatus()}, "
+                        f"error '{radix.GetLastError()}', reason '{radix.GetLastFallbackReason()}'")
+    expect_merge("RadixK 1, by the reference", radix, pbuf, zbuf)
     two = numpy_to_vtk(color[:, :2].copy(), deep=True)
     by_components = slic.vtkSLICCompositer()
     by_components.SetController(controller)
     expect_error("two components", by_components, two, numpy_to_vtk(depth, deep=True), "RGBA")
-    expect_error("no controller", slic.vtkBinarySwapCompositer(), *arrays(color, depth), "need a vtkMPIController")
+    expect_error("no controller", slic.vtkBinarySwapCompositer(), *arrays(color, depth), "need a vtkMPIController",
+                 marked_on_every_rank=True)
     ordered = slic.vtkDirectSendCompositer()
     ordered.SetController(controller)
     ordered.OrderedCompositingOn()
     expect_error("ordered without a renderer", ordered, *arrays(color, depth), "needs SetRenderer")
 
-    everyone = comm.gather((color, depth), root=0)
     for name in ["vtkSLICCompositer", "vtkDirectSendCompositer", "vtkBinarySwapCompositer", "vtkRadixKCompositer"]:
         compositer = getattr(slic, name)()
         compositer.SetController(controller)
@@ -80,20 +113,14 @@ def main():
             radix.SetRadixK(3)
             compositer = radix  # the one that failed before must work now
         pbuf, zbuf = arrays(color, depth)
+        compositer.FootprintCheckOn()
         compositer.CompositeBuffer(pbuf, zbuf, vtkUnsignedCharArray(), vtkFloatArray())
-        if compositer.GetLastError():
-            failures.append(f"rank {rank}, {name}: {compositer.GetLastError()}")
-        if rank == 0 and not compositer.GetLastError():
-            depths = numpy.stack([d for _, d in everyone])
-            colors = numpy.stack([c for c, _ in everyone])
-            nearest = depths.argmin(axis=0)
-            expected_color = colors[nearest, numpy.arange(depths.shape[1])]
-            if not numpy.array_equal(vtk_to_numpy(pbuf), expected_color):
-                failures.append(f"{name}: the composited colour is not the nearest-depth merge")
-            if not numpy.array_equal(vtk_to_numpy(zbuf), depths.min(axis=0)):
-                failures.append(f"{name}: the composited depth is not the nearest depth")
-            if ranks > 1 and compositer.GetBytesIntoHost() == 0:
-                failures.append(f"{name}: no bytes reached the host")
+        if compositer.GetLastError() or compositer.GetLastFrameStatus() != compositer.COMPOSITED:
+            failures.append(f"rank {rank}, {name}: {compositer.GetLastError()} (status {compositer.GetLastFrameStatus()})")
+        elif compositer.GetPixelsOutsideFootprint() != 0:
+            failures.append(f"rank {rank}, {name}: {compositer.GetPixelsOutsideFootprint()} pixels outside footprints")
+        else:
+            expect_merge(name, compositer, pbuf, zbuf)
 
     failures = [f for part in comm.allgather(failures) for f in part]
     if rank == 0:

@@ -24,6 +24,9 @@ void vtkSLICCompositingInformation::CopyFromObject(vtkObject* object)
   this->BytesIntoHost = view->GetLastBytesIntoHost();
   this->CompositesInParallel = view->GetCompositesInParallel() ? 1 : 0;
   this->CompositingError = view->GetLastCompositingError();
+  this->FrameStatus = view->GetLastFrameStatus();
+  this->FallbackCount = view->GetFallbackCount();
+  this->PixelsOutsideFootprint = view->GetLastPixelsOutsideFootprint();
 }
 
 void vtkSLICCompositingInformation::CopyToStream(vtkClientServerStream* stream)
@@ -31,7 +34,7 @@ void vtkSLICCompositingInformation::CopyToStream(vtkClientServerStream* stream)
   stream->Reset();
   *stream << vtkClientServerStream::Reply << this->CompositeTime << this->BytesSent
           << this->BytesIntoHost << this->CompositesInParallel << this->CompositingError.c_str()
-          << vtkClientServerStream::End;
+          << this->FrameStatus << this->FallbackCount << this->PixelsOutsideFootprint << vtkClientServerStream::End;
 }
 
 void vtkSLICCompositingInformation::CopyFromStream(const vtkClientServerStream* stream)
@@ -39,7 +42,9 @@ void vtkSLICCompositingInformation::CopyFromStream(const vtkClientServerStream* 
   const char* error = nullptr;
   if (!stream->GetArgument(0, 0, &this->CompositeTime) || !stream->GetArgument(0, 1, &this->BytesSent) ||
     !stream->GetArgument(0, 2, &this->BytesIntoHost) ||
-    !stream->GetArgument(0, 3, &this->CompositesInParallel) || !stream->GetArgument(0, 4, &error))
+    !stream->GetArgument(0, 3, &this->CompositesInParallel) || !stream->GetArgument(0, 4, &error) ||
+    !stream->GetArgument(0, 5, &this->FrameStatus) || !stream->GetArgument(0, 6, &this->FallbackCount) ||
+    !stream->GetArgument(0, 7, &this->PixelsOutsideFootprint))
   {
     vtkErrorMacro("malformed SLIC compositing statistics from the server");
     return;
@@ -55,4 +60,7 @@ void vtkSLICCompositingInformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BytesIntoHost: " << this->BytesIntoHost << "\n";
   os << indent << "CompositesInParallel: " << this->CompositesInParallel << "\n";
   os << indent << "CompositingError: " << this->CompositingError << "\n";
+  os << indent << "FrameStatus: " << this->FrameStatus << "\n";
+  os << indent << "FallbackCount: " << this->FallbackCount << "\n";
+  os << indent << "PixelsOutsideFootprint: " << this->PixelsOutsideFootprint << "\n";
 }

@@ -32,6 +32,9 @@ public:
   vtkGetMacro(BytesSent, vtkIdType);
   vtkGetMacro(BytesIntoHost, vtkIdType);
   vtkGetMacro(CompositesInParallel, int);
+  vtkGetMacro(FrameStatus, int);
+  vtkGetMacro(FallbackCount, vtkIdType);
+  vtkGetMacro(PixelsOutsideFootprint, vtkIdType);
   const char* GetCompositingError() const { return this->CompositingError.c_str(); }
 
 protected:
@@ -46,6 +49,9 @@ private:
   vtkIdType BytesSent = 0;
   vtkIdType BytesIntoHost = 0;
   int CompositesInParallel = 0;
+  int FrameStatus = 0;
+  vtkIdType FallbackCount = 0;
+  vtkIdType PixelsOutsideFootprint = 0;
   std::string CompositingError;
 };
 

@@ -99,6 +99,7 @@ void vtkSLICRenderView::InstallCompositer()
 {
   this->Compositer = newCompositer(this->CompositingAlgorithm);
   this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
+  this->Compositer->SetFootprintCheck(this->FootprintCheck);
   if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
   {
     compositing->SetCompositer(this->Compositer);
@@ -130,6 +131,31 @@ void vtkSLICRenderView::SetActivePixelEncoding(bool encode)
     this->Compositer->SetActivePixelEncoding(encode);
     this->Modified();
   }
+}
+
+void vtkSLICRenderView::SetFootprintCheck(bool check)
+{
+  if (check != this->FootprintCheck)
+  {
+    this->FootprintCheck = check;
+    this->Compositer->SetFootprintCheck(check);
+    this->Modified();
+  }
+}
+
+vtkIdType vtkSLICRenderView::GetLastPixelsOutsideFootprint()
+{
+  return vtkIdType(this->Compositer->GetPixelsOutsideFootprint());
+}
+
+int vtkSLICRenderView::GetLastFrameStatus()
+{
+  return this->Compositer->GetLastFrameStatus();
+}
+
+vtkIdType vtkSLICRenderView::GetFallbackCount()
+{
+  return vtkIdType(this->Compositer->GetFallbackCount());
 }
 
 void vtkSLICRenderView::AboutToRenderOnLocalProcess(bool interactive)
@@ -190,5 +216,6 @@ void vtkSLICRenderView::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CompositingAlgorithm: " << algorithmName(this->CompositingAlgorithm) << "\n";
   os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
+  os << indent << "FootprintCheck: " << this->FootprintCheck << "\n";
   os << indent << "CompositesInParallel: " << this->GetCompositesInParallel() << "\n";
 }

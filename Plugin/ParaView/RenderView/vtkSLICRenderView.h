@@ -66,6 +66,28 @@ public:
   const char* GetLastCompositingError();
   ///@}
 
+  ///@{
+  /**
+   * Count, in every frame, the drawn pixels outside each rank's footprint, which SLIC would not
+   * composite (a full pass over each rank's image); the count of the last frame, and a warning
+   * the first time one is found. Default off.
+   */
+  void SetFootprintCheck(bool check);
+  vtkGetMacro(FootprintCheck, bool);
+  vtkIdType GetLastPixelsOutsideFootprint();
+  ///@}
+
+  ///@{
+  /**
+   * How the last frame ended: 0 composited, 1 composited by the reference strategy because the
+   * chosen one could not (the image is right; a warning says why, once), 2 failed (the image is a
+   * magenta and black checkerboard, and LastCompositingError says why). The same on every rank.
+   * And how many frames this view has fallen back on so far.
+   */
+  int GetLastFrameStatus();
+  vtkIdType GetFallbackCount();
+  ///@}
+
   /**
    * Whether this process composites with SLIC: true on every rendering rank of a parallel
    * server or pvbatch, false on the client and on one rank.
@@ -88,6 +110,7 @@ private:
 
   int CompositingAlgorithm = SLIC;
   bool ActivePixelEncoding = true;
+  bool FootprintCheck = false;
   vtkSmartPointer<vtkSLICStrategyCompositer> Compositer;
 };
 

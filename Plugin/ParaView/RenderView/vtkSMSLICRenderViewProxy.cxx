@@ -22,6 +22,9 @@ void vtkSMSLICRenderViewProxy::UpdatePropertyInformationInternal(vtkSMProperty* 
   vtkSMPropertyHelper(this, "LastBytesIntoHost").Set(statistics->GetBytesIntoHost());
   vtkSMPropertyHelper(this, "CompositesInParallel").Set(statistics->GetCompositesInParallel());
   vtkSMPropertyHelper(this, "LastCompositingError").Set(statistics->GetCompositingError());
+  vtkSMPropertyHelper(this, "LastFrameStatus").Set(statistics->GetFrameStatus());
+  vtkSMPropertyHelper(this, "FallbackCount").Set(statistics->GetFallbackCount());
+  vtkSMPropertyHelper(this, "LastPixelsOutsideFootprint").Set(statistics->GetPixelsOutsideFootprint());
 }
 
 void vtkSMSLICRenderViewProxy::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,0 +1,325 @@
+#include "strategy/FrameAgreement.h"
+
+#include "geometry/Projection.h"
+#include "geometry/Viewpoint.h"
+#include "schedule/VisibilityOrder.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+namespace slic
+{
+namespace
+{
+static_assert(std::is_trivially_copyable<AgreementRecord>::value, "records travel as bytes");
+
+uint64_t fnv1a(uint64_t hash, const void* data, size_t bytes)
+{
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < bytes; ++i)
+  {
+    hash = (hash ^ p[i]) * 1099511628211ull;
+  }
+  return hash;
+}
+
+constexpr uint64_t FnvBasis = 14695981039346656037ull;
+
+uint64_t sharedHash(const FrameDescription& frame, PixelFormat format)
+{
+  const int32_t scalars[7] = { frame.width, frame.height, static_cast<int32_t>(frame.mode), frame.hostRank,
+    frame.marginPixels, static_cast<int32_t>(format), static_cast<int32_t>(frame.boundsScope) };
+  return fnv1a(FnvBasis, scalars, sizeof(scalars));
+}
+
+uint64_t boundsHash(const std::vector<Box>& bounds)
+{
+  uint64_t hash = FnvBasis;
+  for (const Box& box : bounds)
+  {
+    hash = fnv1a(hash, box.min.data(), 3 * sizeof(double));
+    hash = fnv1a(hash, box.max.data(), 3 * sizeof(double));
+  }
+  return hash;
+}
+
+bool bufferHolds(const ImageView& image, int64_t pixels, PixelFormat format, bool depth)
+{
+  return image.color && image.colorBytes >= size_t(pixels) * colorBytesPerPixel(format) &&
+    (!depth || (image.depth && image.depthCount >= size_t(pixels)));
+}
+
+bool nearPlaneInFront(const std::vector<Box>& bounds, const Eigen::Matrix4d& viewProjection)
+{
+  for (const Box& box : bounds)
+  {
+    for (const Eigen::Vector4d& vertex : clipBoxToNearPlane(box, viewProjection))
+    {
+      if (!(vertex.w() > 0.0))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void checkImages(const FrameDescription& frame, const ConstImageView& local, const ImageView& result,
+  const StrategySupport& support, bool isHost, ProblemSet& problems)
+{
+  const bool zbuffer = frame.mode == CompositeMode::ZBuffer;
+  if (frame.width <= 0 || frame.height <= 0)
+  {
+    problems.report(Problem::BadSize);
+    return;
+  }
+  const int64_t pixels = int64_t{ frame.width } * frame.height;
+  // Byte counts are size_t products of pixels and at most 20 bytes per pixel.
+  if (uint64_t(pixels) > std::numeric_limits<size_t>::max() / 32)
+  {
+    problems.report(Problem::TooLarge);
+    return;
+  }
+  if (local.width != frame.width || local.height != frame.height)
+  {
+    problems.report(Problem::ImageSizeMismatch);
+  }
+  if (!local.color || local.colorBytes < size_t(pixels) * colorBytesPerPixel(local.format))
+  {
+    problems.report(Problem::ShortColorBuffer);
+  }
+  if (zbuffer && (!local.depth || local.depthCount < size_t(pixels)))
+  {
+    problems.report(Problem::MissingDepthBuffer);
+  }
+  const bool formatSupported = (local.format == PixelFormat::RGBA8 && support.rgba8) ||
+    (local.format == PixelFormat::RGBA32F && support.rgba32f);
+  const bool modeSupported = frame.mode == CompositeMode::Over || (zbuffer && support.zbuffer);
+  if (!formatSupported || !modeSupported)
+  {
+    problems.report(Problem::UnsupportedFormat);
+  }
+  if (isHost &&
+    (result.width != frame.width || result.height != frame.height || result.format != local.format ||
+      !bufferHolds(result, pixels, local.format, zbuffer)))
+  {
+    problems.report(Problem::BadResultBuffer);
+  }
+}
+
+// What this rank alone can see of its own description.
+void checkOwnDescription(const FrameDescription& frame, int ranks, ProblemSet& problems)
+{
+  if (!frame.viewProjection.allFinite())
+  {
+    problems.report(Problem::NonFiniteMatrix);
+  }
+  else if (frame.viewProjection.determinant() == 0.0)
+  {
+    problems.report(Problem::SingularMatrix);
+  }
+  const size_t expected = frame.boundsScope == FrameDescription::BoundsScope::ThisRank ? 1 : size_t(ranks);
+  if (frame.bounds.size() != expected)
+  {
+    problems.report(Problem::BoundsCountMismatch);
+  }
+  if (frame.hostRank < 0 || frame.hostRank >= ranks)
+  {
+    problems.report(Problem::HostOutOfRange);
+  }
+  if (frame.marginPixels < 0)
+  {
+    problems.report(Problem::NegativeMargin);
+  }
+}
+
+AgreementRecord recordOf(const FrameDescription& frame, PixelFormat format, int rank, ProblemSet problems)
+{
+  AgreementRecord record;
+  record.problems = problems.bits();
+  record.sharedHash = sharedHash(frame, format);
+  const bool everyRank = frame.boundsScope == FrameDescription::BoundsScope::EveryRank;
+  record.boundsHash = everyRank ? boundsHash(frame.bounds) : 0;
+  std::memcpy(record.viewProjection, frame.viewProjection.data(), sizeof(record.viewProjection));
+  const size_t own = everyRank ? size_t(rank) : 0;
+  const Box box = own < frame.bounds.size() ? frame.bounds[own] : Box{};
+  const double bounds[6] = { box.min.x(), box.max.x(), box.min.y(), box.max.y(), box.min.z(), box.max.z() };
+  std::memcpy(record.box, bounds, sizeof(bounds));
+  return record;
+}
+
+Eigen::Matrix4d matrixOf(const AgreementRecord& record)
+{
+  Eigen::Matrix4d matrix;
+  std::memcpy(matrix.data(), record.viewProjection, sizeof(record.viewProjection));
+  return matrix;
+}
+
+// Everything below reads only the gathered records, so every rank reaches the same conclusions.
+void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDescription& frame, PreparedFrame& prepared)
+{
+  const int ranks = int(records.size());
+  Verdict& verdict = prepared.verdict;
+  for (int rank = 0; rank < ranks; ++rank)
+  {
+    verdict.add(ProblemSet::fromBits(records[rank].problems), rank);
+    if (records[rank].sharedHash != records[0].sharedHash)
+    {
+      verdict.add(Problem::DescriptionDisagreement, rank);
+    }
+  }
+  FrameDescription& agreed = prepared.description;
+  agreed.bounds.resize(size_t(ranks));
+  for (int rank = 0; rank < ranks; ++rank)
+  {
+    agreed.bounds[rank] = Box::fromBounds(records[rank].box);
+    if (!agreed.bounds[rank].isFinite())
+    {
+      verdict.add(Problem::NonFiniteBounds, rank);
+    }
+  }
+  if (verdict.has(Problem::DescriptionDisagreement) || verdict.has(Problem::HostOutOfRange) ||
+    verdict.has(Problem::BoundsCountMismatch))
+  {
+    return;
+  }
+  if (frame.boundsScope == FrameDescription::BoundsScope::EveryRank)
+  {
+    const uint64_t gathered = boundsHash(agreed.bounds);
+    for (int rank = 0; rank < ranks; ++rank)
+    {
+      if (records[rank].boundsHash != gathered)
+      {
+        verdict.add(Problem::BoundsDisagreement, rank);
+      }
+    }
+  }
+  const int host = frame.hostRank;
+  agreed.viewProjection = matrixOf(records[host]);
+  if (verdict.has(Problem::NonFiniteBounds) || !agreed.viewProjection.allFinite() ||
+    agreed.viewProjection.determinant() == 0.0)
+  {
+    return; // the host reported its matrix; nothing can be projected
+  }
+  if (!nearPlaneInFront(agreed.bounds, agreed.viewProjection))
+  {
+    verdict.add(Problem::NearPlaneBehindEye, host);
+  }
+  if (frame.mode == CompositeMode::Over &&
+    !visibilityOrder(agreed.bounds, viewpointOf(agreed.viewProjection), prepared.visibilityOrder))
+  {
+    verdict.add(Problem::OverlappingBounds, host);
+  }
+  if (frame.mode == CompositeMode::ZBuffer)
+  {
+    for (int rank = 0; rank < ranks; ++rank)
+    {
+      prepared.visibilityOrder.push_back(rank);
+    }
+  }
+}
+
+// The visible part of the box beyond the matrix's near plane, as world points: the corners there
+// and the crossings of the edges.
+void visiblePoints(const Box& box, const Eigen::Matrix4d& matrix, std::vector<Eigen::Vector3d>& points)
+{
+  double side[8];
+  for (int i = 0; i < 8; ++i)
+  {
+    const Eigen::Vector4d clip = matrix * box.corner(i).homogeneous();
+    side[i] = clip.z() + clip.w();
+    if (side[i] >= 0.0)
+    {
+      points.push_back(box.corner(i));
+    }
+  }
+  for (int i = 0; i < 8; ++i)
+  {
+    for (int axis = 1; axis < 8; axis <<= 1)
+    {
+      const int j = i | axis;
+      if (j != i && (side[i] >= 0.0) != (side[j] >= 0.0))
+      {
+        const double t = side[i] / (side[i] - side[j]);
+        points.push_back(box.corner(i) + t * (box.corner(j) - box.corner(i)));
+      }
+    }
+  }
+}
+} // namespace
+
+double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
+  int width, int height)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (const Box& box : bounds)
+  {
+    if (!box.isEmpty())
+    {
+      visiblePoints(box, a, points);
+    }
+  }
+  const Eigen::Array2d pixels(0.5 * width, 0.5 * height);
+  double deviation = 0.0;
+  for (const Eigen::Vector3d& point : points)
+  {
+    const Eigen::Vector4d pa = a * point.homogeneous();
+    const Eigen::Vector4d pb = b * point.homogeneous();
+    if (!(pa.w() > 0.0) || !(pb.w() > 0.0))
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const Eigen::Array2d xa = pa.head<2>().array() / pa.w() * pixels;
+    const Eigen::Array2d xb = pb.head<2>().array() / pb.w() * pixels;
+    const Eigen::Array2d excess = (xa - xb).abs() - 1e-9 * xa.abs().max(xb.abs());
+    deviation = std::max(deviation, excess.maxCoeff());
+    if (!(deviation == deviation))
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+  return deviation;
+}
+
+void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
+  const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared)
+{
+  const int rank = communicator.rank();
+  ProblemSet problems = callerProblems;
+  checkImages(frame, local, result, support, rank == frame.hostRank, problems);
+  checkOwnDescription(frame, communicator.size(), problems);
+
+  prepared.records.resize(size_t(communicator.size()));
+  const AgreementRecord mine = recordOf(frame, local.format, rank, problems);
+  communicator.allGather(&mine, sizeof(mine), prepared.records.data());
+
+  prepared.description = frame;
+  prepared.layout = { local.format, frame.mode };
+  prepared.visibilityOrder.clear();
+  prepared.verdict = Verdict();
+  prepared.deferred = ProblemSet();
+  agreeOnRecords(prepared.records, frame, prepared);
+  if (!prepared.verdict.isClean())
+  {
+    return;
+  }
+  const FrameDescription& agreed = prepared.description;
+  if (std::memcmp(mine.viewProjection, prepared.records[frame.hostRank].viewProjection, sizeof(mine.viewProjection)) &&
+    !(cameraDeviation(agreed.viewProjection, frame.viewProjection, agreed.bounds, frame.width, frame.height) <=
+      CameraTolerancePixels))
+  {
+    prepared.deferred.report(Problem::CameraDisagreement);
+  }
+  prepared.orderPosition.assign(prepared.visibilityOrder.size(), 0);
+  for (size_t position = 0; position < prepared.visibilityOrder.size(); ++position)
+  {
+    prepared.orderPosition[prepared.visibilityOrder[position]] = static_cast<int>(position);
+  }
+}
+
+} // namespace slic

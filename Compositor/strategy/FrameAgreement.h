@@ -1,0 +1,68 @@
+#pragma once
+// The one collective before any exchange. Every rank checks its own view of the frame and
+// contributes a record: the problems it saw, a hash of what all ranks must share, its camera and
+// its box. One allgather hands every rank every record, and from them every rank computes the
+// same verdict, the same camera (the host's), the same bounds and the same visibility order.
+//
+// The host's camera is the frame's camera by construction: ParaView and VTK deliver cameras that
+// agree only to rounding (vtkCamera::Elevation leaves rank 0's matrix a function of more than
+// the position, focal point and view-up the other ranks receive). A rank whose own camera puts a
+// block's corner more than CameraTolerancePixels from where the host's does rendered another view;
+// it reports that with its statistics after the exchange, so the check costs no collective.
+#include "image/SpanPacking.h"
+#include "strategy/Frame.h"
+#include "strategy/Verdict.h"
+#include "transport/Communicator.h"
+
+#include <vector>
+
+namespace slic
+{
+
+constexpr double CameraTolerancePixels = 0.01;
+
+// What one rank contributes to the agreement, as bytes.
+struct AgreementRecord
+{
+  uint64_t problems = 0;
+  uint64_t sharedHash = 0; // size, mode, host, margin, pixel format, bounds scope
+  uint64_t boundsHash = 0; // every rank's bounds as this rank passed them (BoundsScope::EveryRank)
+  double viewProjection[16] = {};
+  double box[6] = {};
+};
+
+// A frame as every rank agreed on it, with what every strategy derives from it.
+struct PreparedFrame
+{
+  FrameDescription description;     // the host's camera, every rank's box
+  PixelLayout layout;
+  std::vector<int> visibilityOrder; // front to back, every rank (over mode only)
+  std::vector<int> orderPosition;   // rank -> its place in visibilityOrder
+  Verdict verdict;                  // the same on every rank; clean when the frame can be composited
+  ProblemSet deferred;              // this rank's problems that travel with its statistics
+  std::vector<AgreementRecord> records; // every rank's, in rank order
+  double agreementSeconds = 0.0;
+};
+
+struct StrategySupport
+{
+  const char* name = "";
+  bool rgba8 = true;
+  bool rgba32f = true;
+  bool zbuffer = true;
+  bool fallback = false; // composites any sound frame: no codec, every format and mode (the reference)
+};
+
+// Collective. A bad frame does not throw: prepared.verdict says what is wrong, the same on every
+// rank. callerProblems are this rank's own (the VTK layer's), agreed in the same collective.
+void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
+  const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared);
+
+// The largest distance, in pixels along either axis, between where the two matrices put the
+// corners of the visible part (beyond a's near plane) of each non-empty box; infinite where one
+// puts a point behind the eye. Rounding in huge off-screen coordinates is forgiven at 1e-9 of
+// their size.
+double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
+  int width, int height);
+
+} // namespace slic

@@ -1,0 +1,97 @@
+#include "strategy/Verdict.h"
+
+namespace slic
+{
+namespace
+{
+const char* describeCore(Problem problem)
+{
+  switch (problem)
+  {
+    case Problem::BadSize: return "the frame's width and height must be positive";
+    case Problem::TooLarge: return "the frame has more pixels than this machine can address";
+    case Problem::ImageSizeMismatch: return "a rank's image size differs from the frame's size";
+    case Problem::ShortColorBuffer: return "a rank's colour buffer is null or smaller than width x height pixels";
+    case Problem::MissingDepthBuffer:
+      return "z-buffer mode needs a depth buffer of width x height floats on every rank";
+    case Problem::NonFiniteMatrix: return "the view-projection matrix has a NaN or infinite entry";
+    case Problem::SingularMatrix: return "the view-projection matrix is singular";
+    case Problem::BoundsCountMismatch:
+      return "the frame must hold one box per rank (or, with BoundsScope::ThisRank, this rank's box alone)";
+    case Problem::NonFiniteBounds: return "a rank's bounds have a NaN or infinite value";
+    case Problem::HostOutOfRange: return "the host rank is outside the communicator";
+    case Problem::NegativeMargin: return "the footprint margin must not be negative";
+    case Problem::NearPlaneBehindEye:
+      return "the camera's near plane is not in front of the eye (w <= 0 beyond it)";
+    case Problem::OverlappingBounds:
+      return "ranks' bounds overlap, so no visibility order exists for ordered compositing";
+    case Problem::BadResultBuffer:
+      return "the host's result image must match the frame's size and the images' format, with depth in "
+             "z-buffer mode";
+    case Problem::DescriptionDisagreement:
+      return "ranks disagree about the frame description (size, mode, host, margin or format)";
+    case Problem::BoundsDisagreement: return "ranks disagree about the ranks' bounds";
+    case Problem::CameraDisagreement:
+      return "a rank's camera differs from the host's by more than 0.01 pixel on the blocks' corners, so its "
+             "image was rendered for another view";
+    case Problem::UnsupportedFormat:
+      return "this strategy does not support the image's pixel format or the frame's mode";
+    case Problem::DecodeFailure: return "a received message does not hold the spans its schedule says";
+    case Problem::LocalFailure: return "a rank failed during the exchange (out of memory or an internal error)";
+    default: return nullptr;
+  }
+}
+} // namespace
+
+ProblemSet problemsAnotherStrategyAvoids()
+{
+  ProblemSet set;
+  set.report(Problem::UnsupportedFormat);
+  set.report(Problem::DecodeFailure);
+  set.report(Problem::LocalFailure);
+  return set;
+}
+
+void Verdict::add(ProblemSet problems, int rank)
+{
+  for (int p = 0; p < int(Problem::Capacity); ++p)
+  {
+    if (problems.has(Problem(p)))
+    {
+      add(Problem(p), rank);
+    }
+  }
+}
+
+void Verdict::add(Problem problem, int rank)
+{
+  int32_t& first = firstRank_[size_t(problem)];
+  first = seen_.has(problem) && first <= rank ? first : rank;
+  seen_.report(problem);
+}
+
+std::string Verdict::describe(ProblemDescriber caller) const
+{
+  std::string message;
+  for (int p = 0; p < int(Problem::Capacity); ++p)
+  {
+    const Problem problem = Problem(p);
+    if (!seen_.has(problem))
+    {
+      continue;
+    }
+    const char* text = p >= int(Problem::FirstCaller) && caller ? caller(problem) : describeCore(problem);
+    message += message.empty() ? "" : "; ";
+    message += text ? text : "problem " + std::to_string(p);
+    message += " (first on rank " + std::to_string(firstRank(problem)) + ")";
+  }
+  return message;
+}
+
+FrameError::FrameError(const std::string& strategy, const Verdict& verdict, ProblemDescriber caller)
+  : std::runtime_error("SLIC (" + strategy + "): invalid frame: " + verdict.describe(caller))
+  , verdict_(verdict)
+{
+}
+
+} // namespace slic
