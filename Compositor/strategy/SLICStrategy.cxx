@@ -3,6 +3,7 @@
 #include "blend/Accumulate.h"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
@@ -22,6 +23,30 @@ void exclusivePrefixSum(const std::vector<size_t>& counts, std::vector<size_t>& 
 size_t total(const std::vector<size_t>& counts)
 {
   return std::accumulate(counts.begin(), counts.end(), size_t{ 0 });
+}
+
+// Pixels in [begin, end) whose colour is not all zero bits, read as whole words (4 or 16 bytes
+// a pixel) so that the loop vectorises.
+uint64_t countNonZeroColor(const uint8_t* color, size_t pixelBytes, int64_t begin, int64_t end)
+{
+  uint64_t count = 0;
+  for (int64_t pixel = begin; pixel < end; ++pixel)
+  {
+    uint64_t words[2] = { 0, 0 };
+    std::memcpy(words, color + size_t(pixel) * pixelBytes, pixelBytes);
+    count += (words[0] | words[1]) != 0 ? 1 : 0;
+  }
+  return count;
+}
+
+uint64_t countNearerThanFar(const float* depth, int64_t begin, int64_t end)
+{
+  uint64_t count = 0;
+  for (int64_t pixel = begin; pixel < end; ++pixel)
+  {
+    count += depth[pixel] < 1.0f ? 1 : 0;
+  }
+  return count;
 }
 
 // A received slice that did not decode is recorded and skipped: every message still completes,
@@ -103,23 +128,9 @@ void SLICStrategy::countPixelsOutsideFootprint(
   const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics) const
 {
   const Footprint& own = footprints()[size_t(communicator().rank())];
-  const size_t pixelBytes = frame.layout.colorBytes();
-  const bool zbuffer = frame.layout.hasDepth();
-  const auto drawn = [&](int64_t pixel) {
-    if (zbuffer)
-    {
-      return local.depth[pixel] < 1.0f;
-    }
-    const uint8_t* color = local.color + size_t(pixel) * pixelBytes;
-    return std::any_of(color, color + pixelBytes, [](uint8_t byte) { return byte != 0; });
-  };
   const auto countDrawn = [&](int64_t begin, int64_t end) {
-    uint64_t count = 0;
-    for (int64_t pixel = begin; pixel < end; ++pixel)
-    {
-      count += drawn(pixel) ? 1 : 0;
-    }
-    return count;
+    return frame.layout.hasDepth() ? countNearerThanFar(local.depth, begin, end)
+                                   : countNonZeroColor(local.color, frame.layout.colorBytes(), begin, end);
   };
   uint64_t outside = 0;
   for (int32_t y = 0; y < local.height; ++y)

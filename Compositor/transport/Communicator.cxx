@@ -103,6 +103,11 @@ void Communicator::waitAll(RequestSet& set)
     {
       int count = 0;
       MPI_Get_count(&set.statuses_[i], MPI_BYTE, &count);
+      if (truncateNextBoundedReceive_ && count > 0)
+      {
+        truncateNextBoundedReceive_ = false;
+        count /= 2;
+      }
       *set.receivedBytes_[i] += size_t(count);
       traffic_.bytesReceived += size_t(count);
     }

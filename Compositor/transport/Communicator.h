@@ -65,6 +65,10 @@ public:
   const TrafficCounters& traffic() const { return traffic_; }
   void resetTraffic() { traffic_ = {}; }
 
+  // Test-only fault injection: while set, the next bounded message this rank receives is handed
+  // over with half its bytes, as a truncated or corrupt message would be.
+  void setTruncateNextBoundedReceive(bool truncate) { truncateNextBoundedReceive_ = truncate; }
+
   // Messages at or above this size travel as several MPI messages with the same tag.
   static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
 
@@ -73,6 +77,7 @@ private:
   int rank_ = 0;
   int size_ = 1;
   TrafficCounters traffic_;
+  bool truncateNextBoundedReceive_ = false;
 };
 
 } // namespace slic

@@ -17,6 +17,7 @@ struct StrategyConfig
     std::string text = name;
     text += options.activePixels ? "+rle" : "";
     text += options.assignment == AssignmentRule::HostAware ? "+host-aware" : "";
+    text += options.checkFootprints ? "+footprint-check" : "";
     text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";
     return text;
   }

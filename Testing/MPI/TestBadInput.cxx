@@ -133,6 +133,51 @@ TEST(BadInput, EveryRankRaisesTheSameErrorAndTheNextFrameWorks)
   }
 }
 
+// A message that arrives short on the host: every strategy decodes what it receives and records
+// it, every message still completes, every rank raises the same error after the exchange, and
+// the next frame is right. Under the sanitizers this also shows that nothing reads past a buffer.
+TEST(BadInput, AMessageThatDoesNotDecodeIsTheSameErrorEverywhereAndTheNextFrameWorks)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  if (comm.size() < 2)
+  {
+    GTEST_SKIP() << "needs a message";
+  }
+  std::vector<Candidate> candidates = makeCandidates(comm);
+  for (const PixelFormat format : { PixelFormat::RGBA8, PixelFormat::RGBA32F })
+  {
+    SceneFrame scene(comm, Width, Height, format, 2, 0, 0);
+    for (Candidate& candidate : candidates)
+    {
+      Image expected = scene.result;
+      candidate.strategy->composite(scene.frame, scene.local.view(), expected.view());
+      // The host receives in every strategy (SLIC: the no-overlap spans; the others: collection).
+      const int victim = 0;
+      comm.setTruncateNextBoundedReceive(comm.rank() == victim);
+      std::string message;
+      try
+      {
+        candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+      }
+      catch (const FrameError& error)
+      {
+        message = error.what();
+      }
+      comm.setTruncateNextBoundedReceive(false);
+      EXPECT_NE(message.find("does not hold the spans its schedule says (first on rank 0)"), std::string::npos)
+        << candidate.config.label() << ", rank " << comm.rank() << ": '" << message << "'";
+      uint64_t failed = message.empty() ? 0 : 1;
+      comm.allReduceSum(&failed, 1);
+      EXPECT_EQ(failed, uint64_t(comm.size())) << candidate.config.label();
+      candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+      if (comm.rank() == 0)
+      {
+        EXPECT_TRUE(sameColor(expected.view(), scene.result.view())) << candidate.config.label() << " after the fault";
+      }
+    }
+  }
+}
+
 TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)
 {
   Communicator comm(MPI_COMM_WORLD);

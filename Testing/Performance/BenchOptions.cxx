@@ -49,6 +49,7 @@ const char* usage()
          "                               icet-radixkr,icet-tree,icet-automatic] [--size WxH]\n"
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
+         "                  [--footprint-check [on|off|both]]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
@@ -80,14 +81,14 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
       wantsHelp = true;
       return true;
     }
-    if (flag == "--rle")
+    if (flag == "--rle" || flag == "--footprint-check")
     {
-      // A bare --rle turns encoding on; a value after it says on, off or both.
+      // A bare switch turns it on; a value after it says on, off or both.
       const std::string value = i + 1 < argc ? argv[i + 1] : "";
       const bool hasValue = value == "on" || value == "off" || value == "both";
-      options.activePixels = value == "off" ? std::vector<bool>{ false }
-        : value == "both"                   ? std::vector<bool>{ false, true }
-                                            : std::vector<bool>{ true };
+      (flag == "--rle" ? options.activePixels : options.footprintChecks) = value == "off" ? std::vector<bool>{ false }
+        : value == "both"                                                                 ? std::vector<bool>{ false, true }
+                                                                                          : std::vector<bool>{ true };
       i += hasValue ? 1 : 0;
       continue;
     }

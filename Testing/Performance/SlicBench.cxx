@@ -154,16 +154,22 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
       configs.push_back({ name, {} }); // no options: IceT always sends sparse images
       continue;
     }
-    const std::vector<std::string> policies = name == "slic" ? options.policies : std::vector<std::string>{ "paper" };
+    const bool slic = name == "slic";
+    const std::vector<std::string> policies = slic ? options.policies : std::vector<std::string>{ "paper" };
+    const std::vector<bool> checks = slic ? options.footprintChecks : std::vector<bool>{ false };
     for (const bool activePixels : options.activePixels)
     {
       for (const std::string& policy : policies)
       {
-        StrategyOptions strategyOptions;
-        strategyOptions.activePixels = activePixels;
-        strategyOptions.radixK = options.radixK;
-        strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
-        configs.push_back({ name, strategyOptions });
+        for (const bool check : checks)
+        {
+          StrategyOptions strategyOptions;
+          strategyOptions.activePixels = activePixels;
+          strategyOptions.radixK = options.radixK;
+          strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
+          strategyOptions.checkFootprints = check;
+          configs.push_back({ name, strategyOptions });
+        }
       }
     }
   }
