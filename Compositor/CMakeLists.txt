@@ -35,3 +35,6 @@ target_include_directories(slic PUBLIC
   $<INSTALL_INTERFACE:include/slic>)
 target_link_libraries(slic PUBLIC Eigen3::Eigen MPI::MPI_CXX)
 target_compile_options(slic PRIVATE -Wall -Wextra -Wpedantic)
+# Every rank must compute the same footprints and order from the same doubles: no fused
+# multiply-adds the compiler may or may not choose (GCC's default for C++ is -ffp-contract=fast).
+target_compile_options(slic PRIVATE -ffp-contract=off)

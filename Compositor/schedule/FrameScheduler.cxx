@@ -1,6 +1,7 @@
 #include "schedule/FrameScheduler.h"
 
 #include "geometry/Projection.h"
+#include "schedule/Checksum.h"
 
 namespace slic
 {
@@ -30,6 +31,25 @@ void FrameScheduler::compute(const std::vector<Box>& bounds, const ViewGeometry&
     rasterize(other, window);
   }
   builder_.build(footprints_, wholeFrame ? ScheduleBuilder::AllRanks : rank, policy, schedule_);
+}
+
+uint64_t FrameScheduler::geometryChecksum(
+  const std::vector<Box>& bounds, const ViewGeometry& view, const std::vector<int>& order)
+{
+  uint64_t hash = checksum(ChecksumBasis, order.data(), order.size() * sizeof(int));
+  for (const Box& box : bounds)
+  {
+    projectBox(box, view.viewProjection, view.width, view.height, projection_, hull_);
+    hash = checksum(hash, hull_.data(), hull_.size() * sizeof(Point2));
+    checkedFootprint_.rasterize(hull_, view.width, view.height, view.marginPixels, { 0, view.height });
+    for (int32_t y = checkedFootprint_.rows().begin; y < checkedFootprint_.rows().end; ++y)
+    {
+      const RowInterval row = checkedFootprint_.row(y);
+      const int32_t entry[3] = { y, row.x0, row.x1 };
+      hash = checksum(hash, entry, sizeof(entry));
+    }
+  }
+  return hash;
 }
 
 } // namespace slic

@@ -29,6 +29,11 @@ public:
   void compute(const std::vector<Box>& bounds, const ViewGeometry& view, int32_t rank, bool wholeFrame,
     const AssignmentPolicy& policy);
 
+  // What every rank computes alike, as one number: every box's hull and whole footprint and the
+  // visibility order. Ranks compare it to prove their arithmetic agrees (it rasterises every
+  // footprint in full, which a non-host rank's schedule does not).
+  uint64_t geometryChecksum(const std::vector<Box>& bounds, const ViewGeometry& view, const std::vector<int>& order);
+
   const std::vector<Footprint>& footprints() const { return footprints_; }
   const Schedule& schedule() const { return schedule_; }
 
@@ -37,6 +42,7 @@ private:
   ProjectionScratch projection_; // scratch, reused
   Polygon hull_;                 // scratch, reused
   std::vector<Footprint> footprints_;
+  Footprint checkedFootprint_; // scratch, reused
   Schedule schedule_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "geometry/Projection.h"
 #include "geometry/Viewpoint.h"
+#include "schedule/Checksum.h"
 #include "schedule/VisibilityOrder.h"
 
 #include <Eigen/Geometry>
@@ -18,32 +19,20 @@ namespace
 {
 static_assert(std::is_trivially_copyable<AgreementRecord>::value, "records travel as bytes");
 
-uint64_t fnv1a(uint64_t hash, const void* data, size_t bytes)
-{
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < bytes; ++i)
-  {
-    hash = (hash ^ p[i]) * 1099511628211ull;
-  }
-  return hash;
-}
-
-constexpr uint64_t FnvBasis = 14695981039346656037ull;
-
 uint64_t sharedHash(const FrameDescription& frame, PixelFormat format)
 {
   const int32_t scalars[7] = { frame.width, frame.height, static_cast<int32_t>(frame.mode), frame.hostRank,
     frame.marginPixels, static_cast<int32_t>(format), static_cast<int32_t>(frame.boundsScope) };
-  return fnv1a(FnvBasis, scalars, sizeof(scalars));
+  return checksum(ChecksumBasis, scalars, sizeof(scalars));
 }
 
 uint64_t boundsHash(const std::vector<Box>& bounds)
 {
-  uint64_t hash = FnvBasis;
+  uint64_t hash = ChecksumBasis;
   for (const Box& box : bounds)
   {
-    hash = fnv1a(hash, box.min.data(), 3 * sizeof(double));
-    hash = fnv1a(hash, box.max.data(), 3 * sizeof(double));
+    hash = checksum(hash, box.min.data(), 3 * sizeof(double));
+    hash = checksum(hash, box.max.data(), 3 * sizeof(double));
   }
   return hash;
 }

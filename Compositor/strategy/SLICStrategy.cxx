@@ -74,6 +74,10 @@ void SLICStrategy::compositeFrame(
   const double start = comm.now();
   computeSchedule(frame);
   statistics.spans = schedule().spans.size();
+  if (options_.checkAgreement)
+  {
+    checkGeometryAgreement(frame);
+  }
   if (options_.checkFootprints)
   {
     countPixelsOutsideFootprint(frame, local, statistics);
@@ -120,6 +124,28 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
     options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
   scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy);
   codec_ = RangeCodec(frame.layout, options_.activePixels);
+}
+
+// Every rank throws together, before any message is posted, when their checksums differ.
+void SLICStrategy::checkGeometryAgreement(const PreparedFrame& frame)
+{
+  const FrameDescription& d = frame.description;
+  const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
+  const uint64_t mine = scheduler_.geometryChecksum(d.bounds, view, frame.visibilityOrder);
+  checksums_.resize(size_t(communicator().size()));
+  communicator().allGather(&mine, sizeof(mine), checksums_.data());
+  Verdict verdict;
+  for (int rank = 0; rank < int(checksums_.size()); ++rank)
+  {
+    if (checksums_[rank] != checksums_[0])
+    {
+      verdict.add(Problem::GeometryDisagreement, rank);
+    }
+  }
+  if (!verdict.isClean())
+  {
+    throw FrameError(support().name, verdict);
+  }
 }
 
 // SLIC's premise: a rank drew nothing outside its footprint, so nothing there is lost. Background

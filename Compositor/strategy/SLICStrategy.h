@@ -73,6 +73,7 @@ private:
   SpanRole roleOf(const Span& span, int32_t me, int32_t host) const;
 
   void computeSchedule(const PreparedFrame& frame);
+  void checkGeometryAgreement(const PreparedFrame& frame);
   void sizeMessages(const PreparedFrame& frame);
   void postReceives();
   void planAndPack(
@@ -109,6 +110,7 @@ private:
   std::vector<BlendJob> blendJobs_;
   std::vector<AssemblyJob> assemblyJobs_;
   std::vector<int32_t> orderedCover_; // scratch
+  std::vector<uint64_t> checksums_;   // every rank's geometry checksum (checkAgreement)
 
   RequestSet pieceReceives_, resultReceives_, sends_;
 };

@@ -26,6 +26,10 @@ struct StrategyOptions
   // Count the non-background pixels of each rank's image outside its footprint (slic), which
   // SLIC would not send: a full-image pass that proves the bounds hold what was rendered.
   bool checkFootprints = false;
+  // Before the exchange, one collective more: every rank's hulls, whole footprints and visibility
+  // order must hash alike (slic), so that arithmetic that differs between ranks (another
+  // compiler, CPU or libm) is an error rather than a schedule that does not match.
+  bool checkAgreement = false;
 };
 
 class Strategy

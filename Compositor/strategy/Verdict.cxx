@@ -38,6 +38,9 @@ const char* describeCore(Problem problem)
       return "this strategy does not support the image's pixel format or the frame's mode";
     case Problem::DecodeFailure: return "a received message does not hold the spans its schedule says";
     case Problem::LocalFailure: return "a rank failed during the exchange (out of memory or an internal error)";
+    case Problem::GeometryDisagreement:
+      return "ranks computed different hulls, footprints or visibility orders from the same frame (their "
+             "floating-point arithmetic differs)";
     default: return nullptr;
   }
 }
@@ -49,6 +52,7 @@ ProblemSet problemsAnotherStrategyAvoids()
   set.report(Problem::UnsupportedFormat);
   set.report(Problem::DecodeFailure);
   set.report(Problem::LocalFailure);
+  set.report(Problem::GeometryDisagreement);
   return set;
 }
 

@@ -36,6 +36,7 @@ enum class Problem : uint8_t
   UnsupportedFormat,
   DecodeFailure,
   LocalFailure,
+  GeometryDisagreement,
   CoreCount,
   // A caller's own problems (the VTK layer's), which it describes itself.
   FirstCaller = 40,

@@ -257,6 +257,7 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
     options.radixK = self.GetRadixK();
     options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
     options.checkFootprints = self.FootprintCheck;
+    options.checkAgreement = self.FootprintCheck;
     this->StrategyTime = self.GetMTime();
     try
     {

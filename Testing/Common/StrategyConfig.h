@@ -35,11 +35,13 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
       StrategyOptions options;
       options.activePixels = activePixels;
       options.checkFootprints = true;
+      options.checkAgreement = true;
       configs.push_back({ name, options });
     }
     StrategyOptions hostAware;
     hostAware.activePixels = activePixels;
     hostAware.checkFootprints = true;
+    hostAware.checkAgreement = true;
     hostAware.assignment = AssignmentRule::HostAware;
     configs.push_back({ "slic", hostAware });
     for (const int k : { 2, 3 })

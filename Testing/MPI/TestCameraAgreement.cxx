@@ -3,6 +3,7 @@
 // exactly as the host's camera says. A camera that is really another view is an error on every
 // rank, found without a collective of its own.
 #include "MPICase.h"
+#include "schedule/FrameScheduler.h"
 
 #include <gtest/gtest.h>
 
@@ -163,4 +164,22 @@ TEST(CameraAgreement, DeviationIsMeasuredInPixelsOnTheVisibleCorners)
   EXPECT_EQ(cameraDeviation(camera, behind, bounds, 200, 100), HUGE_VAL);
   // Empty boxes have no corners.
   EXPECT_EQ(cameraDeviation(camera, behind, { Box{} }, 200, 100), 0.0);
+}
+
+// The agreement check's checksum sees a hull that moves by a fraction of a pixel.
+TEST(CameraAgreement, TheGeometryChecksumSeesAnyDifferenceInHullsFootprintsOrOrder)
+{
+  Box cube;
+  cube.min = Eigen::Vector3d::Zero();
+  cube.max = Eigen::Vector3d::Ones();
+  const std::vector<Box> bounds = cubeBlocks(4, 0);
+  const Eigen::Matrix4d camera = orbitCamera(cube, sphereDirections(7)[3], 120, 90);
+  const ViewGeometry view{ 120, 90, camera, 1 };
+  FrameScheduler scheduler;
+  const uint64_t reference = scheduler.geometryChecksum(bounds, view, { 0, 1, 2, 3 });
+  EXPECT_EQ(scheduler.geometryChecksum(bounds, view, { 0, 1, 2, 3 }), reference);
+  EXPECT_NE(scheduler.geometryChecksum(bounds, view, { 1, 0, 2, 3 }), reference);
+  ViewGeometry moved = view;
+  moved.viewProjection = nudged(camera, 1);
+  EXPECT_NE(scheduler.geometryChecksum(bounds, moved, { 0, 1, 2, 3 }), reference);
 }

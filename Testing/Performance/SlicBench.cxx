@@ -167,7 +167,8 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
           strategyOptions.activePixels = activePixels;
           strategyOptions.radixK = options.radixK;
           strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
-          strategyOptions.checkFootprints = check;
+          strategyOptions.checkFootprints = check; // with the agreement check, as the VTK layer ties them
+          strategyOptions.checkAgreement = check;
           configs.push_back({ name, strategyOptions });
         }
       }
