@@ -22,6 +22,17 @@ foreach(ranks 3 4)
     ENVIRONMENT "${python_path}")
 endforeach()
 
+# Random cameras moved on rank 0 and rebuilt on the others from what vtkSynchronizedRenderers
+# sends (two fixed seeds and a new one per run, printed; --seed replays one).
+foreach(ranks 3 4)
+  add_test(NAME render.RandomCameras.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_random_cameras.py --data ${CMAKE_BINARY_DIR}/Data
+            --out ${CMAKE_BINARY_DIR}/Testing/random_cameras-np${ranks})
+  set_tests_properties(render.RandomCameras.np${ranks} PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "${python_path}" DEPENDS python.import)
+endforeach()
+
 foreach(ranks 1 2 3 4)
   add_test(NAME python.CompositerErrors.np${ranks}
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
