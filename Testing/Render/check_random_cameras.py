@@ -22,7 +22,7 @@ direct-send, binary-swap, radix-k; footprint checks on where the compositer has 
 rank 0 compares with its serial render of the whole volume through rank 0's camera (LIMITS), and
 each image with direct send's (TREE_LEVELS). A failing case writes the images and their
 differences as PNGs under --out and prints the line that replays it. Last, the negative cases
-(STALE): one rank's camera really stale must make every compositer report the same error on
+(STALE): one rank's camera really stale must make every compositer report the same camera error on
 every rank.
 
 Exit status 0 when everything holds, 1 otherwise (reasons printed by rank 0).
@@ -449,9 +449,8 @@ STALE = {"turned its camera 2 degrees": 0, "kept the previous case's camera": 1}
 
 def check_stale_cameras(comm, block, compositers, args, seed):
     """Negative cases: one rank's camera really stale (turned 2 degrees after the update, or not
-    updated from the previous case). Every compositer must report an error, the same text on
-    every rank. What the text says is printed, not required (today: the ranks disagree about the
-    frame description; after the host's camera is used everywhere it should name the camera)."""
+    updated from the previous case). Every compositer must report the camera error, the same text
+    on every rank."""
     rank, ranks = comm.Get_rank(), comm.Get_size()
     failures = []
     for how, index in STALE.items():
