@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <numeric>
+#include <type_traits>
 #include <stdexcept>
 
 namespace slic
@@ -25,18 +26,31 @@ size_t total(const std::vector<size_t>& counts)
   return std::accumulate(counts.begin(), counts.end(), size_t{ 0 });
 }
 
-// Pixels in [begin, end) whose colour is not all zero bits, read as whole words (4 or 16 bytes
-// a pixel) so that the loop vectorises.
-uint64_t countNonZeroColor(const uint8_t* color, size_t pixelBytes, int64_t begin, int64_t end)
+// Pixels in [begin, end) whose colour is not all zero bits, read as whole words (one of 4 bytes, or
+// two of 8) so that the loop vectorises.
+template <size_t PixelBytes>
+uint64_t countNonZero(const uint8_t* color, int64_t begin, int64_t end)
 {
+  using Word = std::conditional_t<PixelBytes == 4, uint32_t, uint64_t>;
+  constexpr size_t Words = PixelBytes / sizeof(Word);
   uint64_t count = 0;
   for (int64_t pixel = begin; pixel < end; ++pixel)
   {
-    uint64_t words[2] = { 0, 0 };
-    std::memcpy(words, color + size_t(pixel) * pixelBytes, pixelBytes);
-    count += (words[0] | words[1]) != 0 ? 1 : 0;
+    Word words[Words];
+    std::memcpy(words, color + size_t(pixel) * PixelBytes, PixelBytes);
+    Word any = 0;
+    for (size_t w = 0; w < Words; ++w)
+    {
+      any |= words[w];
+    }
+    count += any != 0 ? 1 : 0;
   }
   return count;
+}
+
+uint64_t countNonZeroColor(const uint8_t* color, size_t pixelBytes, int64_t begin, int64_t end)
+{
+  return pixelBytes == 4 ? countNonZero<4>(color, begin, end) : countNonZero<16>(color, begin, end);
 }
 
 uint64_t countNearerThanFar(const float* depth, int64_t begin, int64_t end)

@@ -30,6 +30,7 @@ const slic::Problem NoRenderer = slic::callerProblem(2);
 const slic::Problem MissingDepth = slic::callerProblem(3);
 const slic::Problem VolumeWithoutDepth = slic::callerProblem(4);
 const slic::Problem BadOption = slic::callerProblem(5);
+const slic::Problem OutOfMemory = slic::callerProblem(6);
 
 const char* describe(slic::Problem problem)
 {
@@ -57,6 +58,10 @@ const char* describe(slic::Problem problem)
   if (problem == BadOption)
   {
     return "an option of the compositer is out of range (radix-k's RadixK must be at least 2)";
+  }
+  if (problem == OutOfMemory)
+  {
+    return "the host could not allocate the final image";
   }
   return nullptr;
 }
@@ -316,8 +321,17 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   const slic::FrameDescription& frame = in.DescribeFrame(*this, size);
   const bool usable = !problems.has(UnsupportedArray) && !problems.has(SizeMismatch) && !problems.has(MissingDepth);
   const slic::ConstImageView local = in.LocalImage(ordered, usable ? pBuf : nullptr, zBuf, size, rgb);
+  // Sized only for a usable pBuf, and never thrown: a rank that failed alone before the agreement
+  // would leave the others waiting in it.
   const bool isHost = in.Communicator->rank() == this->HostRank;
-  in.Result.resize(local.format, isHost ? size[0] : 0, isHost ? size[1] : 0, !ordered);
+  try
+  {
+    in.Result.resize(local.format, isHost && usable ? size[0] : 0, isHost && usable ? size[1] : 0, !ordered);
+  }
+  catch (const std::bad_alloc&)
+  {
+    problems.report(OutOfMemory);
+  }
 
   slic::Strategy& agreeing = strategy ? *strategy : *in.Reference;
   const slic::PreparedFrame& prepared = agreeing.agree(frame, local, in.Result.view(), problems);

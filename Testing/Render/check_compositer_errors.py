@@ -18,6 +18,8 @@ import slic
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray
 from vtkmodules.vtkParallelMPI import vtkMPIController
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the render window's implementation)
 
 WIDTH, HEIGHT = 37, 23
 
@@ -100,6 +102,19 @@ def main():
     expect_error("two components", by_components, two, numpy_to_vtk(depth, deep=True), "RGBA")
     expect_error("no controller", slic.vtkBinarySwapCompositer(), *arrays(color, depth), "need a vtkMPIController",
                  marked_on_every_rank=True)
+    # A renderer far larger than pBuf: the host must not try to allocate the final image at the
+    # renderer's size (it did, and failed alone with std::bad_alloc while the others waited).
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    renderer = vtkRenderer()
+    window.AddRenderer(renderer)
+    window.SetSize(300000, 300000)
+    huge = slic.vtkSLICCompositer()
+    huge.SetController(controller)
+    huge.SetRenderer(renderer)
+    huge.OrderedCompositingOn()
+    huge.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
+    expect_error("a renderer larger than pBuf", huge, *arrays(color, depth), "pixel count differs from the renderer's size")
     ordered = slic.vtkDirectSendCompositer()
     ordered.SetController(controller)
     ordered.OrderedCompositingOn()
