@@ -76,7 +76,7 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
 const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,view,time_s,schedule_s,bytes_sent_total,"
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
-                        "messages_received_max_rank,blended_pixels_max_rank,result_checksum\n";
+                        "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check\n";
 
 void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, const FrameDescription& frame,
   PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
@@ -93,13 +93,13 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const std::string bytesReceived = iceT ? "" : std::to_string(m.bytesReceivedMaxRank);
   const std::string messagesReceived = iceT ? "" : std::to_string(m.messagesReceivedMaxRank);
   const std::string blended = iceT ? "" : std::to_string(s.blendedPixelsMaxRank);
-  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx\n",
+  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d\n",
     config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
     frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
     (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
-    (unsigned long long)m.resultChecksum);
+    (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0);
 }
 
 struct Totals
