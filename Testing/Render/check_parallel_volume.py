@@ -44,6 +44,8 @@ def main():
     block = pv.BlockRenderer(path, "ct", rank, ranks, width, height)
     serial = pv.BlockRenderer(path, "ct", 0, 1, width, height) if rank == 0 else None
     compositers = {a: pv.make_compositer(a, controller, block) for a in ALGORITHMS}
+    for compositer in compositers.values():
+        compositer.FootprintCheckOn()  # every test proves the bounds hold what each rank drew
     rendered, image, scratch = vtkUnsignedCharArray(), vtkUnsignedCharArray(), vtkUnsignedCharArray()
     failures = []
     for view in (int(v) for v in args.views.split(",")):
@@ -55,6 +57,8 @@ def main():
             if compositer.GetLastError():
                 failures.append(f"{algorithm}: {compositer.GetLastError()}")
                 continue
+            if compositer.GetPixelsOutsideFootprint():
+                failures.append(f"{algorithm}: {compositer.GetPixelsOutsideFootprint()} drawn pixels outside footprints")
             results[algorithm] = as_rgb(image)
             if rank == 0:
                 print(f"view {view}, {algorithm}: {compositer.GetBytesSentTotal()} bytes sent, "

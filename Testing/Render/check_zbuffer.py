@@ -105,6 +105,7 @@ def main():
             window, renderer = bone_scene(block, width, height)
             compositer = pv.COMPOSITERS[algorithm.split("+")[0]]()
             compositer.SetController(controller)
+            compositer.FootprintCheckOn()  # every test proves the bounds hold what each rank drew
             if algorithm.endswith("+bounds"):
                 compositer.SetRenderer(renderer)
                 compositer.SetLocalBounds(*block.bounds())
@@ -116,6 +117,8 @@ def main():
                 results[label] = capture(window, width, height)
                 if compositer.GetLastError():
                     failures.append(f"{label}: {compositer.GetLastError()}")
+                if compositer.GetPixelsOutsideFootprint():
+                    failures.append(f"{label}: {compositer.GetPixelsOutsideFootprint()} drawn pixels outside footprints")
                 print(f"{label}: {compositer.GetBytesSentTotal()} bytes sent, {compositer.GetBytesIntoHost()} "
                       f"into the host", flush=True)
                 keep.stop()
