@@ -20,7 +20,9 @@ enum class AssignmentRule
 
 struct StrategyOptions
 {
-  AssignmentRule assignment = AssignmentRule::Paper; // slic
+  // slic. Host-aware by default: never more bytes into the host than the paper's rule, and fewer
+  // in total (Benchmarks.md); the paper's rule stays for the study.
+  AssignmentRule assignment = AssignmentRule::HostAware;
   bool activePixels = false; // send only non-background pixels (run-length encoded)
   int radixK = 8;            // radix-k's largest round; at least 2
   // Count the non-background pixels of each rank's image outside its footprint (slic), which

@@ -23,7 +23,7 @@ public:
   ///@{
   /**
    * Let the host composite every two-rank overlap span it covers, and no larger one: fewer bytes
-   * in total, never more into the host. Default off (the paper's assignment rule).
+   * in total, never more into the host. Default on; off is the paper's assignment rule.
    */
   vtkSetMacro(HostAware, bool);
   vtkGetMacro(HostAware, bool);
@@ -35,7 +35,7 @@ protected:
   ~vtkSLICCompositer() override = default;
   bool GetHostAwareAssignment() const override { return this->HostAware; }
 
-  bool HostAware = false;
+  bool HostAware = true;
 
 private:
   vtkSLICCompositer(const vtkSLICCompositer&) = delete;

@@ -16,7 +16,7 @@ struct StrategyConfig
   {
     std::string text = name;
     text += options.activePixels ? "+rle" : "";
-    text += options.assignment == AssignmentRule::HostAware ? "+host-aware" : "";
+    text += name == "slic" && options.assignment == AssignmentRule::Paper ? "+paper" : "";
     text += options.checkFootprints ? "+footprint-check" : "";
     text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";
     return text;
@@ -38,12 +38,12 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
       options.checkAgreement = true;
       configs.push_back({ name, options });
     }
-    StrategyOptions hostAware;
-    hostAware.activePixels = activePixels;
-    hostAware.checkFootprints = true;
-    hostAware.checkAgreement = true;
-    hostAware.assignment = AssignmentRule::HostAware;
-    configs.push_back({ "slic", hostAware });
+    StrategyOptions paper;
+    paper.activePixels = activePixels;
+    paper.checkFootprints = true;
+    paper.checkAgreement = true;
+    paper.assignment = AssignmentRule::Paper;
+    configs.push_back({ "slic", paper });
     for (const int k : { 2, 3 })
     {
       StrategyOptions radix;

@@ -126,7 +126,9 @@ TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
       options.activePixels = activePixels;
       options.assignment = hostAware ? AssignmentRule::HostAware : AssignmentRule::Paper;
       SLICStrategy slic(comm, options);
-      SLICStrategy paper(comm, {});
+      StrategyOptions paperOptions;
+      paperOptions.assignment = AssignmentRule::Paper;
+      SLICStrategy paper(comm, paperOptions);
       for (int view = 0; view < 7; ++view)
       {
         const int host = (view + 1) % comm.size();

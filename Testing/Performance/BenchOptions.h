@@ -12,7 +12,7 @@ struct BenchOptions
 {
   std::vector<std::string> algorithms{ "slic", "reference" };
   std::vector<bool> activePixels{ false }; // --rle: on, off or both
-  std::vector<std::string> policies{ "paper" }; // slic's assignment: paper, host-aware
+  std::vector<std::string> policies{ "host-aware" }; // slic's assignment: host-aware, paper
   std::vector<bool> footprintChecks{ false };   // slic: --footprint-check on, off or both
   int radixK = 8;
   CompositeMode mode = CompositeMode::Over;

@@ -106,7 +106,8 @@ def main(out):
          "frame time (s)", "Figure 7: compositing time, dense")
     plot(os.path.join(out, "figure8.png"), {k: v for k, v in times.items() if "+rle" in k[0] or k[0] == "slic"},
          "frame time (s)", "Figure 8: active-pixel variants")
-    slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == "paper"]
+    policy = "host-aware" if any(r["policy"] == "host-aware" for r in rows) else "paper"  # one, if both ran
+    slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == policy]
     plot(os.path.join(out, "figure10.png"), means(slic, lambda r: 1e3 * float(r["schedule_s"])),
          "schedule time (ms)", "Figure 10: SLIC's schedule time, slowest rank", logy=False)
     plot_spans(out, slic)
