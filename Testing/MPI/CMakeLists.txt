@@ -28,3 +28,10 @@ foreach(ranks 2 3)
             ${MPIEXEC_PREFLAGS} $<TARGET_FILE:TestHugeImages> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(mpi.TestHugeImages.np${ranks} PROPERTIES LABELS "mpi;huge" TIMEOUT 1200 PROCESSORS 2 RUN_SERIAL TRUE)
 endforeach()
+
+# A rank killed with SIGKILL deep in a 10,000-frame run: mpiexec must fail and every rank be gone
+# within 20 s, never hang.
+add_test(NAME mpi.rank_killed
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_rank_killed.py --mpiexec ${MPIEXEC_EXECUTABLE}
+          --soak $<TARGET_FILE:slic-soak> --ranks 4 --limit 20)
+set_tests_properties(mpi.rank_killed PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
