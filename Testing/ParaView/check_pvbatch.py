@@ -104,6 +104,21 @@ def check_opaque(checks, reader, args, ranks):
         simple.Delete(view)
 
 
+def check_bad_algorithm(checks, reader, args, ranks):
+    """CompositingAlgorithm 7 through the raw property: refused on every rank, the view keeps the
+    algorithm it had and still composites; the image is RenderView's."""
+    view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"),
+                  lambda v: setattr(v, "CompositingAlgorithm", "DirectSend"))
+    view.GetProperty("CompositingAlgorithm").SetElement(0, 7)
+    view.UpdateVTKObjects()
+    path = pv_scene.save(view, os.path.join(args.out, f"slic-ct-np{ranks}-algorithm7.png"))
+    kept = view.GetClientSideObject().GetCompositingAlgorithm()
+    checks.expect(kept == 2, f"CompositingAlgorithm 7 refused, DirectSend (2) kept: {kept}")
+    check_statistics(checks, view, "volume after CompositingAlgorithm 7", ranks)
+    checks.same_image(path, os.path.join(args.out, f"icet-ct-np{ranks}.png"), "volume after CompositingAlgorithm 7")
+    simple.Delete(view)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--plugin", required=True)
@@ -120,6 +135,7 @@ def main():
     check_volume(checks, reader, args, ranks)
     check_reduced_image(checks, reader, args, ranks)
     check_opaque(checks, reader, args, ranks)
+    check_bad_algorithm(checks, reader, args, ranks)
     checks.finish()
 
 
