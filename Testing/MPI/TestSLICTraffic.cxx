@@ -1,5 +1,5 @@
 // SLIC's counted traffic equals what its schedule predicts span by span, and never beats the two
-// lower bounds of DESIGN.md section 2, counted here pixel by pixel.
+// lower bounds of Documentation/Design.md ("Lower bounds"), counted here pixel by pixel.
 #include "MPICase.h"
 #include "strategy/SLICStrategy.h"
 

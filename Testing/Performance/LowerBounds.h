@@ -1,5 +1,5 @@
 #pragma once
-// The two lower bounds of DESIGN.md section 2, from every rank's footprint.
+// The two lower bounds of Documentation/Design.md ("Lower bounds"), from every rank's footprint.
 #include "geometry/Box.h"
 #include "schedule/FrameScheduler.h"
 
