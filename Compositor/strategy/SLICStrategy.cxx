@@ -136,8 +136,19 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const HostAwareAssignment hostAware(d.hostRank);
   const AssignmentPolicy& policy =
     options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
-  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy);
   codec_ = RangeCodec(frame.layout, options_.activePixels);
+  // A time series played with a fixed camera: the same inputs give the same schedule.
+  const bool sameInputs = options_.reuseSchedule && hasSchedule_ && scheduledFor_.width == d.width && scheduledFor_.height == d.height &&
+    scheduledFor_.marginPixels == d.marginPixels && scheduledFor_.hostRank == d.hostRank &&
+    scheduledFor_.viewProjection == d.viewProjection && scheduledFor_.bounds == d.bounds;
+  if (sameInputs)
+  {
+    return;
+  }
+  hasSchedule_ = false;
+  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy);
+  scheduledFor_ = d;
+  hasSchedule_ = true;
 }
 
 // Every rank throws together, before any message is posted, when their checksums differ.

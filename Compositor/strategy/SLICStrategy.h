@@ -90,6 +90,8 @@ private:
 
   StrategyOptions options_;
   FrameScheduler scheduler_;
+  FrameDescription scheduledFor_; // what the schedule was computed for, while hasSchedule_
+  bool hasSchedule_ = false;
   RangeCodec codec_;
 
   // Per peer: capacities, offsets into the matching buffer, and the bytes that travelled.

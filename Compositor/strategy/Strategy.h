@@ -32,6 +32,9 @@ struct StrategyOptions
   // order must hash alike (slic), so that arithmetic that differs between ranks (another
   // compiler, CPU or libm) is an error rather than a schedule that does not match.
   bool checkAgreement = false;
+  // Keep the schedule while the camera, bounds, size, margin and host are those it was made for
+  // (slic): a time series played with a fixed camera schedules once.
+  bool reuseSchedule = true;
 };
 
 class Strategy

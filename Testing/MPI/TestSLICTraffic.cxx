@@ -160,3 +160,37 @@ TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
     }
   }
 }
+
+// The schedule is kept from frame to frame only while its inputs are the same: frames that change
+// one input at a time, through one strategy, each give what a fresh strategy gives.
+TEST(SLICTraffic, AKeptScheduleIsUsedOnlyForTheSameInputs)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  SLICStrategy kept(comm, {});
+  SceneFrame scene(comm, 120, 90, PixelFormat::RGBA8, 1, 0, 0);
+  // Each frame changes one input of the one before it.
+  std::vector<FrameDescription> frames(6, scene.frame);
+  frames[2].marginPixels = 2;
+  frames[3] = frames[2];
+  frames[3].bounds.back().max.x() += 0.25; // the last box grows: its footprint must follow
+  frames[4] = frames[3];
+  frames[4].viewProjection = orbitCamera(scene.frame.bounds[0], sphereDirections(7)[1], 120, 90);
+  frames[5] = frames[4];
+  frames[5].hostRank = comm.size() - 1;
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    const bool isHost = comm.rank() == frames[f].hostRank;
+    Image keptResult, freshResult;
+    keptResult.resize(PixelFormat::RGBA8, isHost ? 120 : 0, isHost ? 90 : 0, false);
+    freshResult = keptResult;
+    kept.composite(frames[f], scene.local.view(), keptResult.view());
+    SLICStrategy fresh(comm, {});
+    fresh.composite(frames[f], scene.local.view(), freshResult.view());
+    EXPECT_EQ(kept.schedule().spans.size(), fresh.schedule().spans.size()) << "frame " << f;
+    EXPECT_EQ(kept.summary().bytesSentTotal, fresh.summary().bytesSentTotal) << "frame " << f;
+    if (isHost)
+    {
+      EXPECT_TRUE(sameColor(keptResult.view(), freshResult.view())) << "frame " << f;
+    }
+  }
+}

@@ -49,7 +49,7 @@ const char* usage()
          "                               icet-radixkr,icet-tree,icet-automatic] [--size WxH]\n"
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
-         "                  [--footprint-check [on|off|both]]\n"
+         "                  [--footprint-check [on|off|both]] [--reuse-schedule]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
@@ -90,6 +90,11 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
         : value == "both"                                                                 ? std::vector<bool>{ false, true }
                                                                                           : std::vector<bool>{ true };
       i += hasValue ? 1 : 0;
+      continue;
+    }
+    if (flag == "--reuse-schedule")
+    {
+      options.reuseSchedule = true;
       continue;
     }
     if (flag == "--prerender")

@@ -14,6 +14,9 @@ struct BenchOptions
   std::vector<bool> activePixels{ false }; // --rle: on, off or both
   std::vector<std::string> policies{ "host-aware" }; // slic's assignment: host-aware, paper
   std::vector<bool> footprintChecks{ false };   // slic: --footprint-check on, off or both
+  // slic: keep the schedule from frame to frame of a view (--reuse-schedule). Off by default, so
+  // that a view's repeated frames time what a moving camera costs.
+  bool reuseSchedule = false;
   int radixK = 8;
   CompositeMode mode = CompositeMode::Over;
   int width = 512;

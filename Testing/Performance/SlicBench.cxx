@@ -169,6 +169,7 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
           strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
           strategyOptions.checkFootprints = check; // with the agreement check, as the VTK layer ties them
           strategyOptions.checkAgreement = check;
+          strategyOptions.reuseSchedule = options.reuseSchedule;
           configs.push_back({ name, strategyOptions });
         }
       }
