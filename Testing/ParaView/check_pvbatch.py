@@ -104,17 +104,47 @@ def check_opaque(checks, reader, args, ranks):
         simple.Delete(view)
 
 
+def check_past_the_pole(checks, reader, args, ranks):
+    """Elevation(60) twice on the vtkCamera passes the pole: the view-up vtkCamera keeps is then on
+    the wrong side of the view it renders, and the ranks that rebuild the camera from it render
+    another view (RenderView composites those as they are). SLICRenderView sends the view-up the
+    root renders with, so its image must be RenderView's after OrthogonalizeViewUp."""
+    def moved(kind, orthogonalize):
+        view = pv_scene.new_view(kind)
+        pv_scene.show_volume(view, reader)
+        simple.Render(view)
+        pv_scene.place_camera(view, reader)
+        simple.Render(view)
+        camera = view.GetActiveCamera()
+        camera.Elevation(60)
+        camera.Elevation(60)
+        if orthogonalize:
+            camera.OrthogonalizeViewUp()
+        return view
+    icet_path = os.path.join(args.out, f"icet-ct-np{ranks}-pole.png")
+    view = moved("RenderView", True)
+    pv_scene.save(view, icet_path)
+    simple.Delete(view)
+    view = moved("SLICRenderView", False)
+    path = pv_scene.save(view, os.path.join(args.out, f"slic-ct-np{ranks}-pole.png"))
+    check_statistics(checks, view, "volume past the pole", ranks)
+    checks.same_image(path, icet_path, "volume past the pole against RenderView with the view-up orthogonalized")
+    simple.Delete(view)
+
+
 def check_bad_algorithm(checks, reader, args, ranks):
     """CompositingAlgorithm 7 through the raw property: refused on every rank, the view keeps the
     algorithm it had and still composites; the image is RenderView's."""
     view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"),
                   lambda v: setattr(v, "CompositingAlgorithm", "DirectSend"))
+    direct_send_bytes = pv_scene.statistics(view)["bytes"]
     view.GetProperty("CompositingAlgorithm").SetElement(0, 7)
     view.UpdateVTKObjects()
     path = pv_scene.save(view, os.path.join(args.out, f"slic-ct-np{ranks}-algorithm7.png"))
-    kept = view.GetClientSideObject().GetCompositingAlgorithm()
-    checks.expect(kept == 2, f"CompositingAlgorithm 7 refused, DirectSend (2) kept: {kept}")
-    check_statistics(checks, view, "volume after CompositingAlgorithm 7", ranks)
+    # Direct send's bytes depend only on the image size: the same count means the same algorithm.
+    stats = check_statistics(checks, view, "volume after CompositingAlgorithm 7", ranks)
+    checks.expect(stats["bytes"] == direct_send_bytes,
+                  f"CompositingAlgorithm 7 refused, DirectSend kept ({stats['bytes']} bytes, as before)")
     checks.same_image(path, os.path.join(args.out, f"icet-ct-np{ranks}.png"), "volume after CompositingAlgorithm 7")
     simple.Delete(view)
 
@@ -135,6 +165,7 @@ def main():
     check_volume(checks, reader, args, ranks)
     check_reduced_image(checks, reader, args, ranks)
     check_opaque(checks, reader, args, ranks)
+    check_past_the_pole(checks, reader, args, ranks)
     check_bad_algorithm(checks, reader, args, ranks)
     checks.finish()
 

@@ -2,6 +2,8 @@
 
 #include "vtkBinarySwapCompositer.h"
 #include "vtkBoundingBox.h"
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
 #include "vtkCompositedSynchronizedRenderers.h"
 #include "vtkDirectSendCompositer.h"
 #include "vtkMultiProcessController.h"
@@ -11,6 +13,8 @@
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkRadixKCompositer.h"
 #include "vtkSLICCompositer.h"
+
+#include <cmath>
 
 namespace
 {
@@ -158,12 +162,35 @@ vtkIdType vtkSLICRenderView::GetFallbackCount()
   return vtkIdType(this->Compositer->GetFallbackCount());
 }
 
+// vtkCamera::Elevation and Pitch make the view transform from a rotated view-up and then restore
+// the old one, which is what vtkSynchronizedRenderers sends the other ranks. They rebuild a view
+// that differs by rounding or, once the moves pass the pole, one rolled by 180 degrees: every rank
+// then renders another view (RenderView composites them regardless). The view-up the transform
+// was made from is its second row; sending that one gives every rank the root's view.
+void vtkSLICRenderView::SendTheViewUpTheRootRendersWith()
+{
+  vtkCamera* camera = this->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  const double* up = camera->GetViewUp();
+  const double stale = std::abs(view->GetElement(1, 0) - up[0]) + std::abs(view->GetElement(1, 1) - up[1]) +
+    std::abs(view->GetElement(1, 2) - up[2]);
+  if (stale > 1e-12)
+  {
+    camera->OrthogonalizeViewUp();
+  }
+}
+
 void vtkSLICRenderView::AboutToRenderOnLocalProcess(bool interactive)
 {
   this->Superclass::AboutToRenderOnLocalProcess(interactive);
   if (!this->GetParallelCompositing())
   {
     return;
+  }
+  vtkMultiProcessController* controller = this->GetParallelCompositing()->GetParallelController();
+  if (controller && controller->GetLocalProcessId() == 0)
+  {
+    this->SendTheViewUpTheRootRendersWith();
   }
   const bool ordered = this->GetUseOrderedCompositing();
   this->Compositer->SetOrderedCompositing(ordered);

@@ -107,6 +107,7 @@ private:
   vtkCompositedSynchronizedRenderers* GetParallelCompositing();
   void InstallCompositer();
   void SetCompositerBounds(bool ordered);
+  void SendTheViewUpTheRootRendersWith();
 
   int CompositingAlgorithm = SLIC;
   bool ActivePixelEncoding = true;
