@@ -1,12 +1,10 @@
 #include "strategy/BinarySwapStrategy.h"
+#include "strategy/MessageTags.h"
 
 namespace slic
 {
 namespace
 {
-constexpr int FoldTag = 310;
-constexpr int FirstRoundTag = 311;
-
 int largestPowerOfTwoUpTo(int n)
 {
   int power = 1;
@@ -49,7 +47,7 @@ void BinarySwapStrategy::compositeFrame(
 
   exchange_.begin(frame, local, activePixels_, statistics);
   fold(frame, whole, statistics);
-  exchangeRadixRounds(exchange_, participants_, halvings_, whole, FirstRoundTag, round_, statistics);
+  exchangeRadixRounds(exchange_, participants_, halvings_, whole, tags::BinarySwapFirstRound, round_, statistics);
   owned_.resize(size_t(ranks));
   for (Piece& piece : owned_)
   {
@@ -76,7 +74,7 @@ void BinarySwapStrategy::fold(const PreparedFrame& frame, PixelRange whole, Stat
   round_.pieces.resize(2);
   round_.pieces[0].assign(1, whole);
   round_.pieces[1].clear();
-  exchange_.exchange(round_, FoldTag, statistics);
+  exchange_.exchange(round_, tags::BinarySwapFold, statistics);
 }
 
 } // namespace slic

@@ -1,12 +1,8 @@
 #include "strategy/DirectSendStrategy.h"
+#include "strategy/MessageTags.h"
 
 namespace slic
 {
-namespace
-{
-constexpr int RoundTag = 300;
-}
-
 DirectSendStrategy::DirectSendStrategy(Communicator& communicator, const StrategyOptions& options)
   : Strategy(communicator)
   , activePixels_(options.activePixels)
@@ -32,7 +28,7 @@ void DirectSendStrategy::compositeFrame(
     owned_[size_t(round_.members[size_t(m)])] = piece;
   }
   exchange_.begin(frame, local, activePixels_, statistics);
-  exchange_.exchange(round_, RoundTag, statistics);
+  exchange_.exchange(round_, tags::DirectSendRound, statistics);
   exchange_.collect(owned_, result, statistics);
 }
 

@@ -1,4 +1,5 @@
 #include "strategy/PartitionExchange.h"
+#include "strategy/MessageTags.h"
 
 #include "blend/Accumulate.h"
 
@@ -10,7 +11,6 @@ namespace slic
 {
 namespace
 {
-constexpr int CollectTag = 399;
 
 uint8_t* colorOf(const ImageView& image, const PixelLayout& layout, int64_t pixel)
 {
@@ -204,7 +204,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     const size_t sendCapacity = capacity(owned[me]);
     sendBuffer_.resize(sendCapacity);
     const uint8_t* end = pack(source, owned[me], sendBuffer_.data());
-    comm.postSendUpTo(sends_, host, CollectTag, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity);
+    comm.postSendUpTo(sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity);
     comm.waitAll(sends_);
     statistics.seconds.collect += comm.now() - start;
     return;
@@ -221,7 +221,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     const size_t bytes = receiveOffset_[rank + 1] - receiveOffset_[rank];
     if (bytes > 0)
     {
-      comm.postReceiveUpTo(receives_, int(rank), CollectTag, receiveBuffer_.data() + receiveOffset_[rank], bytes,
+      comm.postReceiveUpTo(receives_, int(rank), tags::Collect, receiveBuffer_.data() + receiveOffset_[rank], bytes,
         &received_[rank]);
     }
   }

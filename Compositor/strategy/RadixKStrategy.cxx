@@ -1,4 +1,5 @@
 #include "strategy/RadixKStrategy.h"
+#include "strategy/MessageTags.h"
 
 #include <algorithm>
 #include <functional>
@@ -9,7 +10,6 @@ namespace slic
 {
 namespace
 {
-constexpr int FirstRoundTag = 320;
 
 std::vector<int> primeFactors(int n)
 {
@@ -66,7 +66,7 @@ void RadixKStrategy::compositeFrame(
 {
   const PixelRange whole{ 0, local.pixelCount() };
   exchange_.begin(frame, local, activePixels_, statistics);
-  exchangeRadixRounds(exchange_, frame.visibilityOrder, factors_, whole, FirstRoundTag, round_, statistics);
+  exchangeRadixRounds(exchange_, frame.visibilityOrder, factors_, whole, tags::RadixKFirstRound, round_, statistics);
   owned_.resize(frame.visibilityOrder.size());
   for (size_t v = 0; v < owned_.size(); ++v)
   {

@@ -1,4 +1,5 @@
 #include "strategy/ReferenceStrategy.h"
+#include "strategy/MessageTags.h"
 
 #include "blend/Blend.h"
 
@@ -6,12 +7,6 @@
 
 namespace slic
 {
-namespace
-{
-constexpr int ColorTag = 201;
-constexpr int DepthTag = 202;
-}
-
 void ReferenceStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
@@ -33,15 +28,15 @@ void ReferenceStrategy::compositeFrame(
       if (rank != host)
       {
         uint8_t* image = gathered_.data() + imageBytes * rank;
-        comm.postReceive(requests_, rank, ColorTag, image, colorBytes);
-        comm.postReceive(requests_, rank, DepthTag, image + colorBytes, depthBytes);
+        comm.postReceive(requests_, rank, tags::ReferenceColor, image, colorBytes);
+        comm.postReceive(requests_, rank, tags::ReferenceDepth, image + colorBytes, depthBytes);
       }
     }
   }
   else
   {
-    comm.postSend(requests_, host, ColorTag, local.color, colorBytes);
-    comm.postSend(requests_, host, DepthTag, local.depth, depthBytes);
+    comm.postSend(requests_, host, tags::ReferenceColor, local.color, colorBytes);
+    comm.postSend(requests_, host, tags::ReferenceDepth, local.depth, depthBytes);
   }
   comm.waitAll(requests_);
   const double exchanged = comm.now();

@@ -1,4 +1,5 @@
 #include "strategy/SLICStrategy.h"
+#include "strategy/MessageTags.h"
 
 #include "blend/Accumulate.h"
 
@@ -12,8 +13,6 @@ namespace slic
 {
 namespace
 {
-constexpr int PieceTag = 101;
-constexpr int ResultTag = 102;
 
 void exclusivePrefixSum(const std::vector<size_t>& counts, std::vector<size_t>& offsets)
 {
@@ -276,12 +275,12 @@ void SLICStrategy::postReceives()
   {
     if (pieceReceiveCapacity_[rank] > 0)
     {
-      comm.postReceiveUpTo(pieceReceives_, rank, PieceTag, pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank],
+      comm.postReceiveUpTo(pieceReceives_, rank, tags::SLICPieces, pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank],
         pieceReceiveCapacity_[rank], &pieceReceived_[rank]);
     }
     if (resultReceiveCapacity_[rank] > 0)
     {
-      comm.postReceiveUpTo(resultReceives_, rank, ResultTag,
+      comm.postReceiveUpTo(resultReceives_, rank, tags::SLICResults,
         resultReceiveBuffer_.data() + resultReceiveOffset_[rank], resultReceiveCapacity_[rank],
         &resultReceived_[rank]);
     }
@@ -295,7 +294,7 @@ void SLICStrategy::postPieces()
   {
     if (pieceSendCapacity_[rank] > 0)
     {
-      comm.postSendUpTo(sends_, rank, PieceTag, pieceSendBuffer_.data() + pieceSendOffset_[rank],
+      comm.postSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank],
         sendCursor_[rank] - pieceSendOffset_[rank], pieceSendCapacity_[rank]);
     }
   }
@@ -456,7 +455,7 @@ void SLICStrategy::postResult(const PreparedFrame& frame)
     bytes = size_t(out - resultSendBuffer_.data());
   }
   communicator().postSendUpTo(
-    sends_, frame.description.hostRank, ResultTag, resultSendBuffer_.data(), bytes, resultSendCapacity_);
+    sends_, frame.description.hostRank, tags::SLICResults, resultSendBuffer_.data(), bytes, resultSendCapacity_);
 }
 
 void SLICStrategy::assemble(
