@@ -61,34 +61,48 @@ const Statistics& Strategy::compositeAgreed(const PreparedFrame& frame, const Co
   return statistics_;
 }
 
-std::unique_ptr<Strategy> createStrategy(const std::string& name, Communicator& communicator, const StrategyOptions& options)
+std::unique_ptr<Strategy> createStrategy(Algorithm algorithm, Communicator& communicator, const StrategyOptions& options)
 {
-  if (name == "slic")
+  switch (algorithm)
   {
-    return std::make_unique<SLICStrategy>(communicator, options);
+    case Algorithm::SLIC: return std::make_unique<SLICStrategy>(communicator, options);
+    case Algorithm::DirectSend: return std::make_unique<DirectSendStrategy>(communicator, options);
+    case Algorithm::BinarySwap: return std::make_unique<BinarySwapStrategy>(communicator, options);
+    case Algorithm::RadixK: return std::make_unique<RadixKStrategy>(communicator, options);
+    case Algorithm::Reference: return std::make_unique<ReferenceStrategy>(communicator);
   }
-  if (name == "direct-send")
-  {
-    return std::make_unique<DirectSendStrategy>(communicator, options);
-  }
-  if (name == "binary-swap")
-  {
-    return std::make_unique<BinarySwapStrategy>(communicator, options);
-  }
-  if (name == "radix-k")
-  {
-    return std::make_unique<RadixKStrategy>(communicator, options);
-  }
-  if (name == "reference")
-  {
-    return std::make_unique<ReferenceStrategy>(communicator);
-  }
-  return nullptr;
+  throw std::invalid_argument("SLIC: no such compositing algorithm");
 }
 
-std::vector<std::string> strategyNames()
+const char* nameOf(Algorithm algorithm)
 {
-  return { "slic", "direct-send", "binary-swap", "radix-k", "reference" };
+  switch (algorithm)
+  {
+    case Algorithm::SLIC: return "slic";
+    case Algorithm::DirectSend: return "direct-send";
+    case Algorithm::BinarySwap: return "binary-swap";
+    case Algorithm::RadixK: return "radix-k";
+    case Algorithm::Reference: return "reference";
+  }
+  return "";
+}
+
+Algorithm algorithmNamed(const std::string& name)
+{
+  for (const Algorithm algorithm :
+    { Algorithm::SLIC, Algorithm::DirectSend, Algorithm::BinarySwap, Algorithm::RadixK, Algorithm::Reference })
+  {
+    if (name == nameOf(algorithm))
+    {
+      return algorithm;
+    }
+  }
+  throw std::invalid_argument("SLIC: no compositing algorithm is called '" + name + "'");
+}
+
+std::unique_ptr<Strategy> createStrategy(const std::string& name, Communicator& communicator, const StrategyOptions& options)
+{
+  return createStrategy(algorithmNamed(name), communicator, options);
 }
 
 void clearToBackground(const ImageView& result, CompositeMode mode)

@@ -76,11 +76,25 @@ private:
   FrameSummary summary_;
 };
 
-// The strategies by name: "slic", "direct-send", "binary-swap", "radix-k", "reference". Returns
-// null for an unknown name; throws std::invalid_argument for options it cannot honour.
+enum class Algorithm
+{
+  SLIC,
+  DirectSend,
+  BinarySwap,
+  RadixK,
+  Reference
+};
+
+// Throws std::invalid_argument for options the algorithm cannot honour.
+std::unique_ptr<Strategy> createStrategy(
+  Algorithm algorithm, Communicator& communicator, const StrategyOptions& options = {});
+
+// Names, for the edges (slic-bench's options, Python, tests): "slic", "direct-send",
+// "binary-swap", "radix-k", "reference". algorithmNamed throws std::invalid_argument for any other.
+const char* nameOf(Algorithm algorithm);
+Algorithm algorithmNamed(const std::string& name);
 std::unique_ptr<Strategy> createStrategy(
   const std::string& name, Communicator& communicator, const StrategyOptions& options = {});
-std::vector<std::string> strategyNames();
 
 // Sets every pixel of the host's result to background before spans are written into it.
 void clearToBackground(const ImageView& result, CompositeMode mode);

@@ -247,7 +247,7 @@ bool vtkSLICStrategyCompositer::MakeCommunicator(vtkDataArray* pBuf)
     in.Reference.reset();
     in.Communicator = std::make_unique<slic::Communicator>(*mpi->GetMPIComm()->GetHandle());
     in.Controller = this->Controller;
-    in.Reference = slic::createStrategy("reference", *in.Communicator);
+    in.Reference = slic::createStrategy(slic::Algorithm::Reference, *in.Communicator);
   }
   return true;
 }
@@ -266,7 +266,7 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
     this->StrategyTime = self.GetMTime();
     try
     {
-      this->Strategy = slic::createStrategy(self.Algorithm, *this->Communicator, options);
+      this->Strategy = slic::createStrategy(slic::algorithmNamed(self.Algorithm), *this->Communicator, options);
     }
     catch (const std::invalid_argument&)
     {

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <map>
 #include <memory>
 
@@ -241,12 +242,15 @@ int run(Communicator& comm, const BenchOptions& options)
   std::vector<std::unique_ptr<Strategy>> strategies;
   for (const testing::StrategyConfig& config : configs)
   {
-    strategies.push_back(makeStrategy(config, comm));
-    if (!strategies.back())
+    try
+    {
+      strategies.push_back(makeStrategy(config, comm));
+    }
+    catch (const std::invalid_argument& error) // the same names and options on every rank
     {
       if (isHost)
       {
-        std::fprintf(stderr, "slic-bench: error: unknown algorithm '%s'\n", config.name.c_str());
+        std::fprintf(stderr, "slic-bench: error: %s\n", error.what());
       }
       return 2;
     }
