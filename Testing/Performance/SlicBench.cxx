@@ -16,9 +16,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <stdexcept>
 #include <map>
 #include <memory>
+#include <stdexcept>
 
 using namespace slic;
 using namespace slic::bench;
