@@ -31,6 +31,7 @@ const slic::Problem MissingDepth = slic::callerProblem(3);
 const slic::Problem VolumeWithoutDepth = slic::callerProblem(4);
 const slic::Problem BadOption = slic::callerProblem(5);
 const slic::Problem OutOfMemory = slic::callerProblem(6);
+const slic::Problem DrawnOutsideBounds = slic::callerProblem(7);
 
 const char* describe(slic::Problem problem)
 {
@@ -63,6 +64,10 @@ const char* describe(slic::Problem problem)
   {
     return "the host could not allocate the final image";
   }
+  if (problem == DrawnOutsideBounds)
+  {
+    return "a rank drew data that its bounds do not hold (SetDrawsOutsideBounds)";
+  }
   return nullptr;
 }
 
@@ -71,6 +76,7 @@ slic::ProblemSet problemsTheReferenceAvoids()
 {
   slic::ProblemSet set = slic::problemsAnotherStrategyAvoids();
   set.report(BadOption);
+  set.report(DrawnOutsideBounds);
   return set;
 }
 
@@ -317,6 +323,10 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(VolumeWithoutDepth);
   }
+  if (this->DrawsOutsideBounds)
+  {
+    problems.report(DrawnOutsideBounds);
+  }
 
   const slic::FrameDescription& frame = in.DescribeFrame(*this, size);
   const bool usable = !problems.has(UnsupportedArray) && !problems.has(SizeMismatch) && !problems.has(MissingDepth);
@@ -360,7 +370,17 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
       composited = in.CompositeByReference(*this, prepared, local, error.verdict().describe(describe));
     }
   }
+  // Pixels the footprint check found outside the footprints were not composited: the reference
+  // sends whole images, so with the check on no drawn pixel is ever lost.
+  const uint64_t outside = composited->summary().pixelsOutsideFootprintTotal;
+  if (outside > 0)
+  {
+    composited = in.CompositeByReference(*this, prepared, local,
+      std::to_string(outside) + " drawn pixels lay outside their rank's footprint (the bounds do not hold what was "
+                                "rendered; raise MarginPixels or fix the bounds)");
+  }
   in.ReadStatistics(*this, *composited);
+  this->PixelsOutsideFootprint = outside;
   if (isHost)
   {
     this->WriteResult(pBuf, zBuf, rgb);
@@ -509,14 +529,6 @@ void vtkSLICStrategyCompositer::Internals::ReadStatistics(
   self.MessagesTotal = summary.messagesTotal;
   self.BytesIntoHost = summary.bytesIntoHost;
   self.InvalidPixels = summary.invalidPixelsTotal;
-  self.PixelsOutsideFootprint = summary.pixelsOutsideFootprintTotal;
-  if (self.PixelsOutsideFootprint > 0 && !self.WarnedOfPixelsOutsideFootprint)
-  {
-    self.WarnedOfPixelsOutsideFootprint = true;
-    vtkWarningWithObjectMacro(&self, << "SLIC (" << self.Algorithm << "): " << self.PixelsOutsideFootprint
-                    << " drawn pixels lie outside their rank's footprint and were not composited: the bounds "
-                       "do not hold what was rendered (raise MarginPixels or fix the bounds)");
-  }
 }
 
 // In z-buffer mode a pixel no rank drew on (SLIC sends nothing there) keeps the host's own pixel:

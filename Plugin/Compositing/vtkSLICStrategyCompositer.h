@@ -34,7 +34,8 @@
  * Problems are agreed in the collective the frame makes anyway; nothing thrown inside escapes.
  *
  * With FootprintCheck on, SLIC counts the drawn pixels that lie outside their rank's footprint
- * (GetPixelsOutsideFootprint), which it would not composite, and warns the first time.
+ * (GetPixelsOutsideFootprint), which it would not composite; when there are any, the frame falls
+ * back to the reference strategy, so that no drawn pixel is lost.
  *
  * After each call the last frame's statistics are readable on every rank.
  */
@@ -121,6 +122,16 @@ public:
 
   ///@{
   /**
+   * This rank drew data that its LocalBounds do not hold (ParaView: geometry on a rank the data
+   * delivery gave no cut). Agreed by every rank: the frame then falls back to the reference
+   * strategy, which sends whole images, instead of losing what lies outside the footprint.
+   */
+  vtkSetMacro(DrawsOutsideBounds, bool);
+  vtkGetMacro(DrawsOutsideBounds, bool);
+  ///@}
+
+  ///@{
+  /**
    * The rank that receives the final image. Default 0, as vtkCompositer's contract has it.
    */
   vtkSetMacro(HostRank, int);
@@ -186,6 +197,7 @@ protected:
   int MarginPixels = 1;
   int HostRank = 0;
   bool FootprintCheck = false;
+  bool DrawsOutsideBounds = false;
 
   double CompositeTime = 0, ScheduleTime = 0, ExchangeTime = 0, BlendTime = 0, CollectTime = 0;
   vtkTypeUInt64 BytesSent = 0, BytesSentTotal = 0, BytesIntoHost = 0, MessagesSent = 0, MessagesTotal = 0;
@@ -206,7 +218,7 @@ private:
   std::unique_ptr<Internals> Internal;
   std::string Algorithm;
   std::string LastError, LastFallbackReason;
-  bool WarnedOfFallback = false, WarnedOfPixelsOutsideFootprint = false;
+  bool WarnedOfFallback = false;
 };
 
 #endif

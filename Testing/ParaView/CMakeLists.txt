@@ -34,3 +34,32 @@ add_test(NAME paraview.links_only_paraview_vtk
   COMMAND sh -c "ldd '${plugin}' > libraries.txt && grep -q 'libvtkRemotingViews-pv5.11' libraries.txt && ! grep 'libvtk' libraries.txt | grep -v -- '-pv5.11' && echo 'only -pv5.11 VTK libraries'")
 set_tests_properties(paraview.links_only_paraview_vtk PROPERTIES LABELS paraview
   PASS_REGULAR_EXPRESSION "only -pv5.11 VTK libraries")
+
+# Random cameras made on rank 0's vtkCamera (check_random_cameras.py, random_scenes.py): SLIC
+# against RenderView over ten scenes, two fixed seeds and one new per run (printed; --seed
+# replays). 36 cases (40 cameras) each, 2 to 4 minutes on 2 cores; --cameras N for a longer run.
+foreach(ranks 2 3 4 5)
+  add_test(NAME paraview.random_cameras.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${SLIC_PVBATCH}
+            --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_random_cameras.py --plugin ${plugin}
+            --data ${ct} --out ${out}/random-cameras-np${ranks})
+  set_tests_properties(paraview.random_cameras.np${ranks} PROPERTIES LABELS paraview TIMEOUT 900 PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON)
+endforeach()
+
+# The same cameras moved through a pvpython client's vtkCamera, on pvserver with 4 ranks.
+add_test(NAME paraview.client_server.random_cameras
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server_cameras.py --ranks 4
+          --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
+          --plugin ${plugin} --data ${ct} --out ${out}/client-server-random-cameras)
+set_tests_properties(paraview.client_server.random_cameras PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  RUN_SERIAL ON)
+
+# One pvserver rank killed with SIGKILL while a pvpython client renders: within 30 s the client
+# must be gone (its renders returned or raised) and so must every rank.
+add_test(NAME paraview.server_rank_killed
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_server_rank_killed.py --ranks 4
+          --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
+          --plugin ${plugin} --data ${ct} --limit 30)
+set_tests_properties(paraview.server_rank_killed PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "server rank killed: all checks passed" RUN_SERIAL ON)

@@ -3,6 +3,7 @@
 #include "vtkBinarySwapCompositer.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkCompositedSynchronizedRenderers.h"
 #include "vtkDirectSendCompositer.h"
@@ -12,8 +13,10 @@
 #include "vtkPVRenderViewSettings.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkRadixKCompositer.h"
+#include "vtkRenderer.h"
 #include "vtkSLICCompositer.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -163,18 +166,28 @@ vtkIdType vtkSLICRenderView::GetFallbackCount()
 }
 
 // vtkCamera::Elevation and Pitch make the view transform from a rotated view-up and then restore
-// the old one, which is what vtkSynchronizedRenderers sends the other ranks. They rebuild a view
-// that differs by rounding or, once the moves pass the pole, one rolled by 180 degrees: every rank
-// then renders another view (RenderView composites them regardless). The view-up the transform
-// was made from is its second row; sending that one gives every rank the root's view.
+// the old one, which is what vtkSynchronizedRenderers sends the other ranks. Usually they rebuild
+// the root's view to rounding, which the compositer forgives. Once the moves pass the pole they
+// rebuild a view rolled by 180 degrees, and every rank renders another view (RenderView composites
+// them regardless). Only then the root sends the view-up its transform was made from (its second
+// row): ordinary cameras keep the view-up their script gave them, and with it what Azimuth does.
 void vtkSLICRenderView::SendTheViewUpTheRootRendersWith()
 {
   vtkCamera* camera = this->GetActiveCamera();
-  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
-  const double* up = camera->GetViewUp();
-  const double stale = std::abs(view->GetElement(1, 0) - up[0]) + std::abs(view->GetElement(1, 1) - up[1]) +
-    std::abs(view->GetElement(1, 2) - up[2]);
-  if (stale > 1e-12)
+  this->RebuiltCamera->SetPosition(camera->GetPosition());
+  this->RebuiltCamera->SetFocalPoint(camera->GetFocalPoint());
+  this->RebuiltCamera->SetViewUp(camera->GetViewUp());
+  vtkMatrix4x4* root = camera->GetViewTransformMatrix();
+  vtkMatrix4x4* rebuilt = this->RebuiltCamera->GetViewTransformMatrix();
+  double turned = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      turned = std::max(turned, std::abs(root->GetElement(i, j) - rebuilt->GetElement(i, j)));
+    }
+  }
+  if (turned > 1e-6)
   {
     camera->OrthogonalizeViewUp();
   }
@@ -194,6 +207,9 @@ void vtkSLICRenderView::AboutToRenderOnLocalProcess(bool interactive)
   }
   const bool ordered = this->GetUseOrderedCompositing();
   this->Compositer->SetOrderedCompositing(ordered);
+  // Interactive renders draw LOD geometry, which the data delivery does not always keep inside the
+  // cuts; at a reduced size the check is cheap, and pixels it finds fall back, not lost.
+  this->Compositer->SetFootprintCheck(this->FootprintCheck || interactive);
   this->Compositer->SetRenderer(this->GetRenderer());
   this->SetCompositerBounds(ordered);
 }
@@ -206,16 +222,23 @@ void vtkSLICRenderView::SetCompositerBounds(bool ordered)
   double bounds[6] = { 1, -1, 1, -1, 1, -1 };
   auto* delivery = vtkPVRenderViewDataDeliveryManager::SafeDownCast(this->GetDeliveryManager());
   vtkMultiProcessController* controller = this->GetParallelCompositing()->GetParallelController();
+  bool hasCut = false;
   if (ordered && delivery && controller)
   {
     const std::vector<vtkBoundingBox>& cuts = delivery->GetCuts();
     const size_t rank = size_t(controller->GetLocalProcessId());
-    if (rank < cuts.size() && cuts[rank].IsValid())
+    hasCut = rank < cuts.size() && cuts[rank].IsValid();
+    if (hasCut)
     {
       cuts[rank].GetBounds(bounds);
     }
   }
   this->Compositer->SetLocalBounds(bounds);
+  // A rank without a cut that still draws (data ParaView kept on fewer ranks, beside data it
+  // distributed) has nothing that bounds its pixels: the frame falls back to sending whole images.
+  double drawn[6];
+  this->GetRenderer()->ComputeVisiblePropBounds(drawn);
+  this->Compositer->SetDrawsOutsideBounds(ordered && !hasCut && vtkMath::AreBoundsInitialized(drawn));
 }
 
 double vtkSLICRenderView::GetLastCompositeTime()

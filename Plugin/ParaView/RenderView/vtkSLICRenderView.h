@@ -17,6 +17,8 @@
 
 #include "SLICRenderViewModule.h" // for the export macro
 #include "vtkPVRenderView.h"
+#include "vtkCamera.h"       // for vtkNew<vtkCamera>
+#include "vtkNew.h"          // for the rebuilt camera
 #include "vtkSmartPointer.h" // for the compositer
 
 class vtkCompositedSynchronizedRenderers;
@@ -113,6 +115,7 @@ private:
   bool ActivePixelEncoding = true;
   bool FootprintCheck = false;
   vtkSmartPointer<vtkSLICStrategyCompositer> Compositer;
+  vtkNew<vtkCamera> RebuiltCamera; // the root's camera as the other ranks rebuild it
 };
 
 #endif
