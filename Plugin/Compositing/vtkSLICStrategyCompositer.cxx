@@ -168,7 +168,8 @@ struct vtkSLICStrategyCompositer::Internals
   std::unique_ptr<slic::Communicator> Communicator;
   std::unique_ptr<slic::Strategy> Strategy;  // null when the options are out of range
   std::unique_ptr<slic::Strategy> Reference; // the fallback: gathers and blends every image
-  vtkMTimeType StrategyTime = 0;
+  slic::StrategyOptions StrategyOptions; // what Strategy was made with, while HasStrategyOptions
+  bool HasStrategyOptions = false;
   slic::FrameDescription Frame;
   slic::PreparedFrame Fallback;    // a sound frame the chosen strategy could not composite
   std::vector<uint8_t> Expanded;   // RGB input as RGBA
@@ -250,6 +251,7 @@ bool vtkSLICStrategyCompositer::MakeCommunicator(vtkDataArray* pBuf)
   if (in.Controller != this->Controller || !in.Communicator)
   {
     in.Strategy.reset();
+    in.HasStrategyOptions = false; // made anew on the new communicator
     in.Reference.reset();
     in.Communicator = std::make_unique<slic::Communicator>(*mpi->GetMPIComm()->GetHandle());
     in.Controller = this->Controller;
@@ -258,18 +260,24 @@ bool vtkSLICStrategyCompositer::MakeCommunicator(vtkDataArray* pBuf)
   return true;
 }
 
-// A strategy for the current options, or null (BadOption) when they are out of range.
+// A strategy for the current options, or null (BadOption) when they are out of range. Made anew
+// only when an option it depends on changes, so that it keeps its buffers and schedule otherwise.
 slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStrategyCompositer& self)
 {
-  if (this->StrategyTime < self.GetMTime())
+  slic::StrategyOptions options;
+  options.activePixels = self.ActivePixelEncoding;
+  options.radixK = self.GetRadixK();
+  options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
+  options.checkFootprints = self.FootprintCheck;
+  options.checkAgreement = self.FootprintCheck;
+  const slic::StrategyOptions& had = this->StrategyOptions;
+  const bool same = this->HasStrategyOptions && had.activePixels == options.activePixels &&
+    had.radixK == options.radixK && had.assignment == options.assignment &&
+    had.checkFootprints == options.checkFootprints && had.checkAgreement == options.checkAgreement;
+  if (!same)
   {
-    slic::StrategyOptions options;
-    options.activePixels = self.ActivePixelEncoding;
-    options.radixK = self.GetRadixK();
-    options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
-    options.checkFootprints = self.FootprintCheck;
-    options.checkAgreement = self.FootprintCheck;
-    this->StrategyTime = self.GetMTime();
+    this->StrategyOptions = options;
+    this->HasStrategyOptions = true;
     try
     {
       this->Strategy = slic::createStrategy(slic::algorithmNamed(self.Algorithm), *this->Communicator, options);

@@ -185,8 +185,8 @@ protected:
   explicit vtkSLICStrategyCompositer(const char* algorithm);
   ~vtkSLICStrategyCompositer() override;
 
-  // The options a subclass adds: slic's assignment rule, radix-k's k. Changing one must call
-  // Modified() so that the strategy is rebuilt.
+  // The options a subclass adds: slic's assignment rule, radix-k's k. Read every frame; the
+  // strategy is rebuilt when one changes.
   virtual int GetRadixK() const { return 8; }
   virtual bool GetHostAwareAssignment() const { return false; }
 
