@@ -77,6 +77,30 @@ inline std::vector<Candidate> makeCandidates(Communicator& comm, bool withRefere
   return candidates;
 }
 
+// The text of the FrameError this rank raised compositing the frame; empty when it raised none.
+inline std::string frameErrorOf(
+  Strategy& strategy, const FrameDescription& frame, const ConstImageView& local, const ImageView& result)
+{
+  try
+  {
+    strategy.composite(frame, local, result);
+  }
+  catch (const FrameError& error)
+  {
+    return error.what();
+  }
+  return {};
+}
+
+// How many ranks raised an error: every rank must, or none, since a rank that went on would now
+// be blocked in an exchange.
+inline uint64_t ranksWithError(Communicator& comm, const std::string& message)
+{
+  uint64_t failed = message.empty() ? 0 : 1;
+  comm.allReduceSum(&failed, 1);
+  return failed;
+}
+
 inline bool sameDepth(const ConstImageView& a, const ConstImageView& b)
 {
   const size_t pixels = size_t(a.pixelCount());

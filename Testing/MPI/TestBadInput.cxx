@@ -107,21 +107,10 @@ TEST(BadInput, EveryRankRaisesTheSameErrorAndTheNextFrameWorks)
     {
       Inputs inputs{ scene.frame, scene.local.view(), scene.result.view() };
       bad.spoil(inputs, comm.rank(), comm.size());
-      std::string message;
-      try
-      {
-        candidate.strategy->composite(inputs.frame, inputs.local, inputs.result);
-      }
-      catch (const FrameError& error)
-      {
-        message = error.what();
-      }
+      const std::string message = frameErrorOf(*candidate.strategy, inputs.frame, inputs.local, inputs.result);
       EXPECT_NE(message.find(bad.message), std::string::npos)
         << candidate.config.label() << ", " << bad.what << ", rank " << comm.rank() << ": '" << message << "'";
-      // Every rank must have failed: a rank that went on would now be blocked in an exchange.
-      uint64_t failed = message.empty() ? 0 : 1;
-      comm.allReduceSum(&failed, 1);
-      EXPECT_EQ(failed, uint64_t(comm.size())) << bad.what;
+      EXPECT_EQ(ranksWithError(comm, message), uint64_t(comm.size())) << bad.what;
 
       candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
       if (comm.rank() == 0)
@@ -154,21 +143,12 @@ TEST(BadInput, AMessageThatDoesNotDecodeIsTheSameErrorEverywhereAndTheNextFrameW
       // The host receives in every strategy (SLIC: the no-overlap spans; the others: collection).
       const int victim = 0;
       comm.setTruncateNextBoundedReceive(comm.rank() == victim);
-      std::string message;
-      try
-      {
-        candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
-      }
-      catch (const FrameError& error)
-      {
-        message = error.what();
-      }
+      const std::string message =
+        frameErrorOf(*candidate.strategy, scene.frame, scene.local.view(), scene.result.view());
       comm.setTruncateNextBoundedReceive(false);
       EXPECT_NE(message.find("does not hold the spans its schedule says (first on rank 0)"), std::string::npos)
         << candidate.config.label() << ", rank " << comm.rank() << ": '" << message << "'";
-      uint64_t failed = message.empty() ? 0 : 1;
-      comm.allReduceSum(&failed, 1);
-      EXPECT_EQ(failed, uint64_t(comm.size())) << candidate.config.label();
+      EXPECT_EQ(ranksWithError(comm, message), uint64_t(comm.size())) << candidate.config.label();
       candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
       if (comm.rank() == 0)
       {

@@ -121,21 +121,13 @@ TEST(CameraAgreement, AStaleCameraOnOneRankIsTheSameErrorEverywhereAndTheNextFra
   {
     Image expected = scene.result;
     candidate.strategy->composite(scene.frame, scene.local.view(), expected.view());
-    std::string message;
-    try
-    {
-      candidate.strategy->composite(stale, scene.local.view(), scene.result.view());
-    }
-    catch (const FrameError& error)
-    {
-      message = error.what();
-      EXPECT_EQ(error.verdict().firstRank(Problem::CameraDisagreement), staleRank) << candidate.config.label();
-    }
-    EXPECT_NE(message.find("camera differs from the host's"), std::string::npos)
+    const std::string message = frameErrorOf(*candidate.strategy, stale, scene.local.view(), scene.result.view());
+    const std::string text = "camera differs from the host's by more than 0.01 pixel on the blocks' corners, so "
+                                 "its image was rendered for another view (first on rank " +
+      std::to_string(staleRank) + ")";
+    EXPECT_NE(message.find(text), std::string::npos)
       << candidate.config.label() << ", rank " << comm.rank() << ": '" << message << "'";
-    uint64_t failed = message.empty() ? 0 : 1;
-    comm.allReduceSum(&failed, 1);
-    EXPECT_EQ(failed, uint64_t(comm.size())) << candidate.config.label();
+    EXPECT_EQ(ranksWithError(comm, message), uint64_t(comm.size())) << candidate.config.label();
 
     candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
     if (comm.rank() == 0)
