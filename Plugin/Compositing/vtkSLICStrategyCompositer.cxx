@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -35,40 +36,20 @@ const slic::Problem DrawnOutsideBounds = slic::callerProblem(7);
 
 const char* describe(slic::Problem problem)
 {
-  if (problem == UnsupportedArray)
-  {
-    return "pBuf must be an RGBA vtkUnsignedCharArray or vtkFloatArray (RGB unsigned char in z-buffer mode)";
-  }
-  if (problem == SizeMismatch)
-  {
-    return "pBuf's pixel count differs from the renderer's size";
-  }
-  if (problem == NoRenderer)
-  {
-    return "ordered compositing needs SetRenderer (its camera and size describe the images)";
-  }
-  if (problem == MissingDepth)
-  {
-    return "z-buffer compositing needs zBuf with one depth per pixel";
-  }
-  if (problem == VolumeWithoutDepth)
-  {
-    return "the image has colour where it has no depth, as a volume does: nearest-depth compositing would "
-           "drop it; turn OrderedCompositing on, with SetRenderer and SetLocalBounds";
-  }
-  if (problem == BadOption)
-  {
-    return "an option of the compositer is out of range (radix-k's RadixK must be at least 2)";
-  }
-  if (problem == OutOfMemory)
-  {
-    return "the host could not allocate the final image";
-  }
-  if (problem == DrawnOutsideBounds)
-  {
-    return "a rank drew data that its bounds do not hold (SetDrawsOutsideBounds)";
-  }
-  return nullptr;
+  // In the order of the problems above.
+  static const char* const texts[] = {
+    "pBuf must be an RGBA vtkUnsignedCharArray or vtkFloatArray (RGB unsigned char in z-buffer mode)",
+    "pBuf's pixel count differs from the renderer's size",
+    "ordered compositing needs SetRenderer (its camera and size describe the images)",
+    "z-buffer compositing needs zBuf with one depth per pixel",
+    "the image has colour where it has no depth, as a volume does: nearest-depth compositing would drop it; "
+    "turn OrderedCompositing on, with SetRenderer and SetLocalBounds",
+    "an option of the compositer is out of range (radix-k's RadixK must be at least 2)",
+    "the host could not allocate the final image",
+    "a rank drew data that its bounds do not hold (SetDrawsOutsideBounds)",
+  };
+  const int index = int(problem) - int(slic::Problem::FirstCaller);
+  return index >= 0 && index < int(std::size(texts)) ? texts[index] : nullptr;
 }
 
 // What the reference strategy composites just as well: the frame itself is sound.
