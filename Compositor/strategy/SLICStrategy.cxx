@@ -137,9 +137,10 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
     options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
   codec_ = RangeCodec(frame.layout, options_.activePixels);
   // A time series played with a fixed camera: the same inputs give the same schedule.
-  const bool sameInputs = options_.reuseSchedule && hasSchedule_ && scheduledFor_.width == d.width && scheduledFor_.height == d.height &&
-    scheduledFor_.marginPixels == d.marginPixels && scheduledFor_.hostRank == d.hostRank &&
-    scheduledFor_.viewProjection == d.viewProjection && scheduledFor_.bounds == d.bounds;
+  const FrameDescription& had = scheduledFor_;
+  const bool sameInputs = options_.reuseSchedule && hasSchedule_ && had.width == d.width && had.height == d.height &&
+    had.marginPixels == d.marginPixels && had.hostRank == d.hostRank && had.viewProjection == d.viewProjection &&
+    had.bounds == d.bounds;
   if (sameInputs)
   {
     return;

@@ -32,13 +32,15 @@ const PreparedFrame& Strategy::agree(
   return prepared_;
 }
 
-const Statistics& Strategy::compositeAgreed(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
+const Statistics& Strategy::compositeAgreed(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
 {
   const bool recovers = support().fallback && frame.verdict.problems().isWithin(problemsAnotherStrategyAvoids());
   if (!frame.verdict.isClean() && !recovers)
   {
     // Every rank holds the same verdict, so every rank refuses together.
-    throw std::logic_error("SLIC (" + std::string(support().name) + "): compositeAgreed with a frame it cannot composite");
+    throw std::logic_error(
+      "SLIC (" + std::string(support().name) + "): compositeAgreed with a frame it cannot composite");
   }
   statistics_ = {};
   communicator_.resetTraffic();
@@ -100,7 +102,8 @@ Algorithm algorithmNamed(const std::string& name)
   throw std::invalid_argument("SLIC: no compositing algorithm is called '" + name + "'");
 }
 
-std::unique_ptr<Strategy> createStrategy(const std::string& name, Communicator& communicator, const StrategyOptions& options)
+std::unique_ptr<Strategy> createStrategy(
+  const std::string& name, Communicator& communicator, const StrategyOptions& options)
 {
   return createStrategy(algorithmNamed(name), communicator, options);
 }
