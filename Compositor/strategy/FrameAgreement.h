@@ -50,7 +50,6 @@ struct StrategySupport
   bool rgba8 = true;
   bool rgba32f = true;
   bool zbuffer = true;
-  bool fallback = false; // composites any sound frame: no codec, every format and mode (the reference)
 };
 
 // Collective. A bad frame does not throw: prepared.verdict says what is wrong, the same on every

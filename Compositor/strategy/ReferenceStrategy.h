@@ -10,7 +10,7 @@ class ReferenceStrategy final : public Strategy
 {
 public:
   explicit ReferenceStrategy(Communicator& communicator) : Strategy(communicator) {}
-  StrategySupport support() const override { return { "reference", true, true, true, true }; }
+  StrategySupport support() const override { return { "reference", true, true, true }; }
 
 protected:
   void compositeFrame(

@@ -33,10 +33,9 @@ const PreparedFrame& Strategy::agree(
 }
 
 const Statistics& Strategy::compositeAgreed(
-  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result)
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, ProblemSet tolerated)
 {
-  const bool recovers = support().fallback && frame.verdict.problems().isWithin(problemsAnotherStrategyAvoids());
-  if (!frame.verdict.isClean() && !recovers)
+  if (!frame.verdict.problems().isWithin(tolerated))
   {
     // Every rank holds the same verdict, so every rank refuses together.
     throw std::logic_error(

@@ -54,11 +54,13 @@ public:
   const Statistics& composite(const FrameDescription& frame, const ConstImageView& local, const ImageView& result);
 
   // The same in two steps, for a caller that adds problems of its own to the agreement or falls
-  // back to another strategy. agree never throws: the verdict tells. compositeAgreed needs a
-  // clean verdict, or one with only problemsAnotherStrategyAvoids() when this is the reference.
+  // back to another strategy. agree never throws: the verdict tells. compositeAgreed composites a
+  // frame whose verdict holds only tolerated problems (a fallback to the reference tolerates what
+  // the chosen strategy could not do); frame may come from another strategy's agree.
   const PreparedFrame& agree(const FrameDescription& frame, const ConstImageView& local, const ImageView& result,
     ProblemSet callerProblems = {});
-  const Statistics& compositeAgreed(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
+  const Statistics& compositeAgreed(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, ProblemSet tolerated = {});
 
   const Statistics& statistics() const { return statistics_; }
   // The last frame's figures over every rank, the same on every rank.

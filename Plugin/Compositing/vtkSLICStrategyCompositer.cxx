@@ -152,7 +152,6 @@ struct vtkSLICStrategyCompositer::Internals
   slic::StrategyOptions StrategyOptions; // what Strategy was made with, while HasStrategyOptions
   bool HasStrategyOptions = false;
   slic::FrameDescription Frame;
-  slic::PreparedFrame Fallback;    // a sound frame the chosen strategy could not composite
   std::vector<uint8_t> Expanded;   // RGB input as RGBA
   slic::Image Result;              // the host's final image before it goes into pBuf
 
@@ -381,9 +380,7 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
 slic::Strategy* vtkSLICStrategyCompositer::Internals::CompositeByReference(vtkSLICStrategyCompositer& self,
   const slic::PreparedFrame& prepared, const slic::ConstImageView& local, const std::string& reason)
 {
-  this->Fallback = prepared;
-  this->Fallback.verdict = slic::Verdict();
-  this->Reference->compositeAgreed(this->Fallback, local, this->Result.view());
+  this->Reference->compositeAgreed(prepared, local, this->Result.view(), problemsTheReferenceAvoids());
   self.LastFrameStatus = FELL_BACK;
   self.LastFallbackReason = "SLIC (" + self.Algorithm + "): composited by the reference strategy instead: " + reason;
   ++self.FallbackCount;
