@@ -53,12 +53,50 @@ PixelRange partOf(PixelRange range, int parts, int index)
 void PartitionExchange::begin(
   const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Statistics& statistics)
 {
-  auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   frame_ = &frame;
   local_ = local;
   codec_ = RangeCodec(frame.layout, activePixels);
+  step_ = 0;
+  if (finishing_)
+  {
+    return;
+  }
+  progress_ = {};
+  auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   working_.resize(local.format, local.width, local.height, frame.layout.hasDepth());
   inWorking_ = false;
+}
+
+void PartitionExchange::finishAfterFailure(const std::function<void()>& runFrameAgain)
+{
+  finishing_ = true;
+  try
+  {
+    runFrameAgain();
+  }
+  catch (...)
+  {
+    finishing_ = false;
+    throw;
+  }
+  finishing_ = false;
+}
+
+// Only a run that finishes after a failure meets steps the failed run completed.
+bool PartitionExchange::skipsCompletedStep()
+{
+  if (step_ < progress_.stepsDone)
+  {
+    ++step_;
+    return true;
+  }
+  return false;
+}
+
+void PartitionExchange::completeStep()
+{
+  progress_ = { progress_.stepsDone + 1, 0, 0 };
+  ++step_;
 }
 
 ConstImageView PartitionExchange::current() const
@@ -121,6 +159,10 @@ void PartitionExchange::accumulateWire(const RangeCodec& codec, const uint8_t* w
 
 void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& statistics)
 {
+  if (skipsCompletedStep())
+  {
+    return;
+  }
   Communicator& comm = communicator_;
   const size_t members = round.members.size();
   const size_t mine = indexOf(round.members, comm.rank());
@@ -135,24 +177,33 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
   receiveBuffer_.resize(receiveCapacity * members);
   received_.assign(members, 0);
   const double start = comm.now();
-  for (size_t m = 0; m < members; ++m)
+  for (size_t m = progress_.receivesPosted; m < members; ++m)
   {
     if (m != mine && receiveCapacity > 0)
     {
       comm.postReceiveUpTo(receives_, round.members[m], tag, receiveBuffer_.data() + m * receiveCapacity,
         receiveCapacity, &received_[m]);
     }
+    progress_.receivesPosted = m + 1;
   }
   const ConstImageView source = current();
-  for (size_t m = 0; m < members; ++m)
+  for (size_t m = progress_.sendsPosted; m < members; ++m)
   {
     const size_t sendCapacity = sendOffset_[m + 1] - sendOffset_[m];
     if (m != mine && sendCapacity > 0)
     {
       uint8_t* begin = sendBuffer_.data() + sendOffset_[m];
-      const uint8_t* end = pack(source, round.pieces[m], begin);
+      const uint8_t* end = finishing_ ? begin : pack(source, round.pieces[m], begin);
       comm.postSendUpTo(sends_, round.members[m], tag, begin, size_t(end - begin), sendCapacity);
     }
+    progress_.sendsPosted = m + 1;
+  }
+  if (finishing_)
+  {
+    comm.waitAll(receives_);
+    comm.waitAll(sends_);
+    completeStep();
+    return;
   }
   // The blend writes this rank's piece in place, so a piece already there is set aside first.
   const RangeCodec dense(codec_.layout(), false);
@@ -191,10 +242,15 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
   comm.waitAll(sends_);
   statistics.seconds.exchange += comm.now() - blended;
   inWorking_ = true;
+  completeStep();
 }
 
 void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView& result, Statistics& statistics)
 {
+  if (skipsCompletedStep())
+  {
+    return;
+  }
   Communicator& comm = communicator_;
   const int me = comm.rank(), host = frame_->description.hostRank;
   const double start = comm.now();
@@ -203,10 +259,16 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
   {
     const size_t sendCapacity = capacity(owned[me]);
     sendBuffer_.resize(sendCapacity);
-    const uint8_t* end = pack(source, owned[me], sendBuffer_.data());
-    comm.postSendUpTo(sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity);
+    if (progress_.sendsPosted == 0)
+    {
+      const uint8_t* end = finishing_ ? sendBuffer_.data() : pack(source, owned[me], sendBuffer_.data());
+      comm.postSendUpTo(
+        sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity);
+      progress_.sendsPosted = 1;
+    }
     comm.waitAll(sends_);
     statistics.seconds.collect += comm.now() - start;
+    completeStep();
     return;
   }
   receiveOffset_.assign(owned.size() + 1, 0);
@@ -216,7 +278,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
   }
   receiveBuffer_.resize(receiveOffset_.back());
   received_.assign(owned.size(), 0);
-  for (size_t rank = 0; rank < owned.size(); ++rank)
+  for (size_t rank = progress_.receivesPosted; rank < owned.size(); ++rank)
   {
     const size_t bytes = receiveOffset_[rank + 1] - receiveOffset_[rank];
     if (bytes > 0)
@@ -224,13 +286,14 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
       comm.postReceiveUpTo(receives_, int(rank), tags::Collect, receiveBuffer_.data() + receiveOffset_[rank], bytes,
         &received_[rank]);
     }
+    progress_.receivesPosted = rank + 1;
   }
-  for (const PixelRange& range : owned[host])
+  for (size_t r = 0; r < owned[host].size() && !finishing_; ++r)
   {
-    copyRange(source, codec_.layout(), range, result);
+    copyRange(source, codec_.layout(), owned[host][r], result);
   }
   comm.waitAll(receives_);
-  for (size_t rank = 0; rank < owned.size(); ++rank)
+  for (size_t rank = 0; rank < owned.size() && !finishing_; ++rank)
   {
     if (int(rank) != host)
     {
@@ -240,6 +303,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     }
   }
   statistics.seconds.collect += comm.now() - start;
+  completeStep();
 }
 
 void exchangeRadixRounds(PartitionExchange& exchange, const std::vector<int32_t>& participants,

@@ -7,6 +7,7 @@
 #include "image/RangeCodec.h"
 #include "strategy/Strategy.h"
 
+#include <functional>
 #include <vector>
 
 namespace slic
@@ -40,7 +41,22 @@ public:
   // Collective. owned[r] is the piece rank r owns now; together the pieces tile the image.
   void collect(const std::vector<Piece>& owned, const ImageView& result, Statistics& statistics);
 
+  // After this rank failed part-way through a frame: runs the strategy's frame again, in which
+  // the exchange skips the steps (rounds and the collect) already completed, finishes the one in
+  // flight and sends empty pieces in the rest, blending nothing.
+  void finishAfterFailure(const std::function<void()>& runFrameAgain);
+
 private:
+  // How far this frame got: steps completed, and in the step in flight, the members posted to.
+  struct Progress
+  {
+    int stepsDone = 0;
+    size_t receivesPosted = 0;
+    size_t sendsPosted = 0;
+  };
+  bool skipsCompletedStep();
+  void completeStep();
+
   // The image this rank's current piece lives in: its own until the first round has blended.
   ConstImageView current() const;
   size_t capacity(const Piece& piece) const;
@@ -56,6 +72,9 @@ private:
   RangeCodec codec_;
   Image working_; // the blended pieces this rank owns, at their places in the image
   bool inWorking_ = false;
+  bool finishing_ = false; // in finishAfterFailure: post and complete, pack and blend nothing
+  Progress progress_;
+  int step_ = 0; // steps entered in this run of the frame
   std::vector<uint8_t> sendBuffer_, receiveBuffer_, ownPiece_;
   std::vector<size_t> sendOffset_, receiveOffset_, received_;
   RequestSet receives_, sends_;

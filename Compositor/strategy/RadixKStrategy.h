@@ -23,6 +23,11 @@ public:
 protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
+  void finishAfterFailure(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override
+  {
+    exchange_.finishAfterFailure([&] { compositeFrame(frame, local, result, statistics); });
+  }
 
 private:
   bool activePixels_;

@@ -11,42 +11,62 @@ void ReferenceStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   Communicator& comm = communicator();
-  const FrameDescription& description = frame.description;
-  const size_t pixels = size_t(local.pixelCount());
-  const size_t colorBytes = pixels * frame.layout.colorBytes();
-  const size_t depthBytes = frame.layout.hasDepth() ? pixels * sizeof(float) : 0;
-  const size_t imageBytes = colorBytes + depthBytes;
-  const int host = description.hostRank;
   auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   const double start = comm.now();
-  // Images travel straight from the caller's buffers; the host lays each out as colour then depth.
-  if (comm.rank() == host)
-  {
-    gathered_.resize(imageBytes * size_t(comm.size()));
-    for (int rank = 0; rank < comm.size(); ++rank)
-    {
-      if (rank != host)
-      {
-        uint8_t* image = gathered_.data() + imageBytes * rank;
-        comm.postReceive(requests_, rank, tags::ReferenceColor, image, colorBytes);
-        comm.postReceive(requests_, rank, tags::ReferenceDepth, image + colorBytes, depthBytes);
-      }
-    }
-  }
-  else
-  {
-    comm.postSend(requests_, host, tags::ReferenceColor, local.color, colorBytes);
-    comm.postSend(requests_, host, tags::ReferenceDepth, local.depth, depthBytes);
-  }
+  posted_ = 0;
+  postImages(frame, local);
   comm.waitAll(requests_);
   const double exchanged = comm.now();
   statistics.seconds.exchange = exchanged - start;
-  if (comm.rank() == host)
+  if (comm.rank() == frame.description.hostRank)
   {
     blendImages(frame, local, result);
     statistics.blendedPixels = uint64_t(local.pixelCount()) * uint64_t(comm.size() - 1);
   }
   statistics.seconds.blend = comm.now() - exchanged;
+}
+
+// The images are whole and in the caller's buffers, so a failed rank still sends its own.
+void ReferenceStrategy::finishAfterFailure(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView&, Statistics&)
+{
+  postImages(frame, local);
+  communicator().waitAll(requests_);
+}
+
+// Images travel straight from the caller's buffers; the host lays each out as colour then depth.
+void ReferenceStrategy::postImages(const PreparedFrame& frame, const ConstImageView& local)
+{
+  Communicator& comm = communicator();
+  const size_t pixels = size_t(local.pixelCount());
+  const size_t colorBytes = pixels * frame.layout.colorBytes();
+  const size_t depthBytes = frame.layout.hasDepth() ? pixels * sizeof(float) : 0;
+  const size_t imageBytes = colorBytes + depthBytes;
+  const int host = frame.description.hostRank;
+  int post = 0;
+  const auto once = [&](auto&& postIt) {
+    if (post++ >= posted_)
+    {
+      postIt();
+      ++posted_;
+    }
+  };
+  if (comm.rank() != host)
+  {
+    once([&] { comm.postSend(requests_, host, tags::ReferenceColor, local.color, colorBytes); });
+    once([&] { comm.postSend(requests_, host, tags::ReferenceDepth, local.depth, depthBytes); });
+    return;
+  }
+  gathered_.resize(imageBytes * size_t(comm.size()));
+  for (int rank = 0; rank < comm.size(); ++rank)
+  {
+    uint8_t* image = gathered_.data() + imageBytes * rank;
+    if (rank != host)
+    {
+      once([&] { comm.postReceive(requests_, rank, tags::ReferenceColor, image, colorBytes); });
+      once([&] { comm.postReceive(requests_, rank, tags::ReferenceDepth, image + colorBytes, depthBytes); });
+    }
+  }
 }
 
 const uint8_t* ReferenceStrategy::imageOf(int rank, const PreparedFrame& frame, const ConstImageView& local) const

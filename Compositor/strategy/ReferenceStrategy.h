@@ -15,13 +15,17 @@ public:
 protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
+  void finishAfterFailure(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
 
 private:
+  void postImages(const PreparedFrame& frame, const ConstImageView& local);
   void blendImages(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
   const uint8_t* imageOf(int rank, const PreparedFrame& frame, const ConstImageView& local) const;
 
   std::vector<uint8_t> gathered_; // every other rank's wire image, in rank order (host only)
   RequestSet requests_;
+  int posted_ = 0; // this frame's posts so far, so that a rank finishing after a failure posts each once
 };
 
 } // namespace slic

@@ -85,11 +85,12 @@ void SLICStrategy::compositeFrame(
   Communicator& comm = communicator();
   const bool isHost = comm.rank() == frame.description.hostRank;
   const double start = comm.now();
+  progress_ = {};
   computeSchedule(frame);
   statistics.spans = schedule().spans.size();
-  if (options_.checkAgreement)
+  if (options_.checkAgreement && !geometryAgrees(frame, false, statistics))
   {
-    checkGeometryAgreement(frame);
+    return; // every rank skips the exchange together
   }
   if (options_.checkFootprints)
   {
@@ -101,7 +102,7 @@ void SLICStrategy::compositeFrame(
   sizeMessages(frame);
   postReceives();
   planAndPack(frame, local, result, statistics);
-  postPieces();
+  postPieces(Payload::Packed);
   if (isHost)
   {
     clearToBackground(result, frame.description.mode);
@@ -112,7 +113,7 @@ void SLICStrategy::compositeFrame(
   statistics.seconds.exchange = exchanged - scheduled;
 
   blendSpans(frame, local, statistics);
-  postResult(frame);
+  postResult(frame, Payload::Packed);
   const double blended = comm.now();
   statistics.seconds.blend = blended - exchanged;
 
@@ -124,6 +125,29 @@ void SLICStrategy::compositeFrame(
   }
   comm.waitAll(sends_);
   statistics.seconds.collect = comm.now() - blended;
+}
+
+// The peers' messages are still received, and this rank's go out empty: their contents may be lost.
+void SLICStrategy::finishAfterFailure(
+  const PreparedFrame& frame, const ConstImageView&, const ImageView&, Statistics& statistics)
+{
+  if (options_.checkAgreement && !progress_.geometryChecked)
+  {
+    geometryAgrees(frame, true, statistics); // every rank learns of the failure and skips the exchange
+    return;
+  }
+  if (!progress_.receivesPosted)
+  {
+    computeSchedule(frame);
+    sizeMessages(frame);
+    postReceives();
+  }
+  postPieces(Payload::Empty);
+  postResult(frame, Payload::Empty);
+  Communicator& comm = communicator();
+  comm.waitAll(pieceReceives_);
+  comm.waitAll(resultReceives_);
+  comm.waitAll(sends_);
 }
 
 void SLICStrategy::computeSchedule(const PreparedFrame& frame)
@@ -151,26 +175,33 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   hasSchedule_ = true;
 }
 
-// Every rank throws together, before any message is posted, when their checksums differ.
-void SLICStrategy::checkGeometryAgreement(const PreparedFrame& frame)
+// One allgather, before any message is posted: every rank learns whether all computed the same
+// geometry and none has failed, and so whether every rank goes on to the exchange. A rank that
+// differs from the first sound rank reports the disagreement; a failed rank reports its own failure.
+bool SLICStrategy::geometryAgrees(const PreparedFrame& frame, bool failed, Statistics& statistics)
 {
-  const FrameDescription& d = frame.description;
-  const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
-  const uint64_t mine = scheduler_.geometryChecksum(d.bounds, view, frame.visibilityOrder);
-  checksums_.resize(size_t(communicator().size()));
-  communicator().allGather(&mine, sizeof(mine), checksums_.data());
-  Verdict verdict;
-  for (int rank = 0; rank < int(checksums_.size()); ++rank)
+  GeometryRecord mine{ 0, failed ? 1u : 0u };
+  if (!failed)
   {
-    if (checksums_[rank] != checksums_[0])
-    {
-      verdict.add(Problem::GeometryDisagreement, rank);
-    }
+    const FrameDescription& d = frame.description;
+    const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
+    mine.checksum = scheduler_.geometryChecksum(d.bounds, view, frame.visibilityOrder);
   }
-  if (!verdict.isClean())
+  geometryRecords_.resize(size_t(communicator().size()));
+  communicator().allGather(&mine, sizeof(mine), geometryRecords_.data());
+  progress_.geometryChecked = true;
+  const auto sound = std::find_if(
+    geometryRecords_.begin(), geometryRecords_.end(), [](const GeometryRecord& r) { return r.failed == 0; });
+  bool agree = true;
+  for (const GeometryRecord& record : geometryRecords_)
   {
-    throw FrameError(support().name, verdict);
+    agree = agree && record.failed == 0 && record.checksum == sound->checksum;
   }
+  if (!failed && mine.checksum != sound->checksum)
+  {
+    statistics.faults.report(Problem::GeometryDisagreement);
+  }
+  return agree;
 }
 
 // SLIC's premise: a rank drew nothing outside its footprint, so nothing there is lost. Background
@@ -286,18 +317,22 @@ void SLICStrategy::postReceives()
         &resultReceived_[rank]);
     }
   }
+  progress_.receivesPosted = true;
 }
 
-void SLICStrategy::postPieces()
+// From the first peer not yet posted to, so that a rank finishing after a failure posts each once.
+void SLICStrategy::postPieces(Payload payload)
 {
   Communicator& comm = communicator();
-  for (int rank = 0; rank < comm.size(); ++rank)
+  for (int rank = progress_.piecesPostedTo; rank < comm.size(); ++rank)
   {
     if (pieceSendCapacity_[rank] > 0)
     {
-      comm.postSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank],
-        sendCursor_[rank] - pieceSendOffset_[rank], pieceSendCapacity_[rank]);
+      const size_t bytes = payload == Payload::Packed ? sendCursor_[rank] - pieceSendOffset_[rank] : 0;
+      comm.postSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank], bytes,
+        pieceSendCapacity_[rank]);
     }
+    progress_.piecesPostedTo = rank + 1;
   }
 }
 
@@ -436,14 +471,14 @@ void SLICStrategy::blendSpans(const PreparedFrame& frame, const ConstImageView& 
   }
 }
 
-void SLICStrategy::postResult(const PreparedFrame& frame)
+void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
 {
-  if (resultSendCapacity_ == 0)
+  if (resultSendCapacity_ == 0 || progress_.resultPosted)
   {
     return;
   }
-  size_t bytes = resultBlendBytes_;
-  if (codec_.activePixels())
+  size_t bytes = payload == Payload::Packed ? resultBlendBytes_ : 0;
+  if (payload == Payload::Packed && codec_.activePixels())
   {
     uint8_t* out = resultSendBuffer_.data();
     for (const BlendJob& job : blendJobs_)
@@ -457,6 +492,7 @@ void SLICStrategy::postResult(const PreparedFrame& frame)
   }
   communicator().postSendUpTo(
     sends_, frame.description.hostRank, tags::SLICResults, resultSendBuffer_.data(), bytes, resultSendCapacity_);
+  progress_.resultPosted = true;
 }
 
 void SLICStrategy::assemble(

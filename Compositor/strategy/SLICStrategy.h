@@ -30,6 +30,8 @@ public:
 protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
+  void finishAfterFailure(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
 
 private:
   // Pieces and assembly sources name a slice of a receive buffer, or this rank's own image.
@@ -72,19 +74,39 @@ private:
   };
   SpanRole roleOf(const Span& span, int32_t me, int32_t host) const;
 
+  // What a rank sends: what it packed, or nothing once it has failed.
+  enum class Payload
+  {
+    Packed,
+    Empty
+  };
+  // How far this frame's exchange got on this rank: after a failure, what the peers still wait for.
+  struct Progress
+  {
+    bool geometryChecked = false;
+    bool receivesPosted = false;
+    int piecesPostedTo = 0; // pieces to every rank below this one are posted
+    bool resultPosted = false;
+  };
+  struct GeometryRecord
+  {
+    uint64_t checksum;
+    uint64_t failed;
+  };
+
   void computeSchedule(const PreparedFrame& frame);
-  void checkGeometryAgreement(const PreparedFrame& frame);
+  bool geometryAgrees(const PreparedFrame& frame, bool failed, Statistics& statistics);
   void sizeMessages(const PreparedFrame& frame);
   void postReceives();
   void planAndPack(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics);
   uint32_t expectSlice(std::vector<Slot>& slots, const Span& span);
   void addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ImageView& result);
-  void postPieces();
+  void postPieces(Payload payload);
   void locate(const std::vector<std::vector<Slot>>& slots, const std::vector<uint8_t>& buffer,
     const std::vector<size_t>& offsets, const std::vector<size_t>& received, Statistics& statistics);
   void blendSpans(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics);
-  void postResult(const PreparedFrame& frame);
+  void postResult(const PreparedFrame& frame, Payload payload);
   void assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics);
   void countPixelsOutsideFootprint(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics) const;
 
@@ -112,7 +134,8 @@ private:
   std::vector<BlendJob> blendJobs_;
   std::vector<AssemblyJob> assemblyJobs_;
   std::vector<int32_t> orderedCover_; // scratch
-  std::vector<uint64_t> checksums_;   // every rank's geometry checksum (checkAgreement)
+  std::vector<GeometryRecord> geometryRecords_; // every rank's (checkAgreement)
+  Progress progress_;
 
   RequestSet pieceReceives_, resultReceives_, sends_;
 };

@@ -12,6 +12,25 @@
 
 namespace slic
 {
+namespace
+{
+// Inside a catch block: what was thrown, in words.
+std::string describeCurrentException()
+{
+  try
+  {
+    throw;
+  }
+  catch (const std::exception& error)
+  {
+    return error.what();
+  }
+  catch (...)
+  {
+    return "an exception that is not a std::exception";
+  }
+}
+} // namespace
 
 const Statistics& Strategy::composite(const FrameDescription& frame, const ConstImageView& local, const ImageView& result)
 {
@@ -44,7 +63,19 @@ const Statistics& Strategy::compositeAgreed(
   statistics_ = {};
   communicator_.resetTraffic();
   const double start = communicator_.now();
-  compositeFrame(frame, local, result, statistics_);
+  localFailure_.clear();
+  try
+  {
+    compositeFrame(frame, local, result, statistics_);
+  }
+  catch (const FrameError&)
+  {
+    throw; // collective by contract
+  }
+  catch (...)
+  {
+    recoverFromLocalFailure(frame, local, result, describeCurrentException());
+  }
   // What the communicator counted, plus what a strategy that talks MPI by other means reported.
   const TrafficCounters& counted = communicator_.traffic();
   statistics_.traffic.bytesSent += counted.bytesSent;
@@ -57,9 +88,26 @@ const Statistics& Strategy::compositeAgreed(
   summarize(communicator_, statistics_, frame.description.hostRank, summary_);
   if (!summary_.faults.isClean())
   {
-    throw FrameError(support().name, summary_.faults);
+    throw FrameError(support().name, summary_.faults, nullptr, localFailure_);
   }
   return statistics_;
+}
+
+void Strategy::recoverFromLocalFailure(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, const std::string& failure)
+{
+  localFailure_ = failure;
+  statistics_.faults.report(Problem::LocalFailure);
+  try
+  {
+    finishAfterFailure(frame, local, result, statistics_);
+  }
+  catch (...)
+  {
+    communicator_.abort("SLIC (" + std::string(support().name) + "): rank " + std::to_string(communicator_.rank()) +
+      " failed (" + failure + ") and could not finish the frame's messages (" + describeCurrentException() +
+      "); ending the job rather than leaving its peers waiting");
+  }
 }
 
 std::unique_ptr<Strategy> createStrategy(Algorithm algorithm, Communicator& communicator, const StrategyOptions& options)

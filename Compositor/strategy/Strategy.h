@@ -68,14 +68,27 @@ public:
   Communicator& communicator() const { return communicator_; }
 
 protected:
+  // Throws FrameError only when every rank throws it together, before any message is posted.
+  // Anything else it throws is this rank's alone, and finishAfterFailure follows.
   virtual void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) = 0;
 
+  // After compositeFrame threw on this rank: post every message the peers still wait for (empty
+  // where its contents are lost) and complete every request this frame posted, so that no rank
+  // hangs and no request outlives its buffer. Cancelling sends is unreliable in Open MPI, so every
+  // send completes. The statistics then tell every rank that this one failed.
+  virtual void finishAfterFailure(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) = 0;
+
 private:
+  void recoverFromLocalFailure(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, const std::string& failure);
+
   Communicator& communicator_;
   PreparedFrame prepared_;
   Statistics statistics_;
   FrameSummary summary_;
+  std::string localFailure_; // what this rank's compositeFrame threw, this frame
 };
 
 enum class Algorithm

@@ -92,8 +92,10 @@ std::string Verdict::describe(ProblemDescriber caller) const
   return message;
 }
 
-FrameError::FrameError(const std::string& strategy, const Verdict& verdict, ProblemDescriber caller)
-  : std::runtime_error("SLIC (" + strategy + "): invalid frame: " + verdict.describe(caller))
+FrameError::FrameError(
+  const std::string& strategy, const Verdict& verdict, ProblemDescriber caller, const std::string& detail)
+  : std::runtime_error("SLIC (" + strategy + "): invalid frame: " + verdict.describe(caller) +
+      (detail.empty() ? "" : "; on this rank: " + detail))
   , verdict_(verdict)
 {
 }

@@ -99,7 +99,9 @@ private:
 class FrameError : public std::runtime_error
 {
 public:
-  FrameError(const std::string& strategy, const Verdict& verdict, ProblemDescriber caller = nullptr);
+  // detail: what this rank itself saw, when it has more to say than the verdict.
+  FrameError(const std::string& strategy, const Verdict& verdict, ProblemDescriber caller = nullptr,
+    const std::string& detail = {});
   const Verdict& verdict() const { return verdict_; }
 
 private:

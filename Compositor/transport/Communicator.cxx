@@ -1,6 +1,8 @@
 #include "transport/Communicator.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +57,10 @@ void Communicator::postReceive(RequestSet& set, int source, int tag, void* data,
 void Communicator::postSendUpTo(
   RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity)
 {
+  if (sendsBeforeFailure_ >= 0 && sendsBeforeFailure_-- == 0)
+  {
+    throw std::runtime_error("SLIC: a send could not be posted (injected test fault)");
+  }
   const char* base = static_cast<const char*>(data);
   for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
   {
@@ -140,6 +146,14 @@ void Communicator::allGather(const void* local, size_t bytes, void* all)
 {
   check(MPI_Allgather(local, static_cast<int>(bytes), MPI_BYTE, all, static_cast<int>(bytes), MPI_BYTE, comm_),
     "MPI_Allgather");
+}
+
+void Communicator::abort(const std::string& message)
+{
+  std::fprintf(stderr, "%s\n", message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(comm_, 1);
+  std::abort(); // MPI_Abort does not return; this tells the compiler so
 }
 
 double Communicator::now() const

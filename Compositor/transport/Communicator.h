@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace slic
@@ -61,6 +62,9 @@ public:
   // Every rank's bytes, in rank order, on every rank.
   void allGather(const void* local, size_t bytes, void* all);
   double now() const;
+  // Ends every process of the job with the message on stderr: the way out for a rank that cannot
+  // finish a frame's messages, where returning would leave its peers waiting for ever.
+  [[noreturn]] void abort(const std::string& message);
 
   const TrafficCounters& traffic() const { return traffic_; }
   void resetTraffic() { traffic_ = {}; }
@@ -68,6 +72,9 @@ public:
   // Test-only fault injection: while set, the next bounded message this rank receives is handed
   // over with half its bytes, as a truncated or corrupt message would be.
   void setTruncateNextBoundedReceive(bool truncate) { truncateNextBoundedReceive_ = truncate; }
+  // Test-only: once this rank has posted `sends` more sends, the next post throws instead, as a
+  // failure part-way through an exchange would. Negative: never.
+  void setFailSendPostAfter(int sends) { sendsBeforeFailure_ = sends; }
 
   // Messages at or above this size travel as several MPI messages with the same tag.
   static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
@@ -78,6 +85,7 @@ private:
   int size_ = 1;
   TrafficCounters traffic_;
   bool truncateNextBoundedReceive_ = false;
+  int sendsBeforeFailure_ = -1;
 };
 
 } // namespace slic

@@ -158,6 +158,61 @@ TEST(BadInput, AMessageThatDoesNotDecodeIsTheSameErrorEverywhereAndTheNextFrameW
   }
 }
 
+// A rank that throws part-way through the exchange (here: a send it cannot post, the first or a
+// later one) still posts every message its peers wait for and completes every request. Every rank
+// then raises the same error, naming that rank, and the next frame is right. Under the sanitizers
+// this also shows that no request outlives its buffer.
+TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  if (comm.size() < 2)
+  {
+    GTEST_SKIP() << "needs a peer";
+  }
+  std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
+  SceneFrame scene(comm, Width, Height, PixelFormat::RGBA8, 3, 0, 0);
+  for (Candidate& candidate : candidates)
+  {
+    Image expected = scene.result;
+    candidate.strategy->composite(scene.frame, scene.local.view(), expected.view());
+    for (const int victim : { 0, comm.size() - 1 })
+    {
+      for (const int sendsBefore : { 0, 1, 2 })
+      {
+        const std::string what = candidate.config.label() + ", rank " + std::to_string(victim) + " failing after " +
+          std::to_string(sendsBefore) + " sends";
+        comm.setFailSendPostAfter(comm.rank() == victim ? sendsBefore : -1);
+        const std::string message =
+          frameErrorOf(*candidate.strategy, scene.frame, scene.local.view(), scene.result.view());
+        comm.setFailSendPostAfter(-1);
+        const uint64_t failed = ranksWithError(comm, message);
+        ASSERT_TRUE(failed == 0 || failed == uint64_t(comm.size())) << what;
+        if (victim != 0 && sendsBefore == 0)
+        {
+          EXPECT_EQ(failed, uint64_t(comm.size())) << what << ": every rank but the host sends";
+        }
+        if (failed > 0)
+        {
+          const std::string expectedText =
+            "a rank failed during the exchange (out of memory or an internal error) (first on rank " +
+            std::to_string(victim) + ")";
+          EXPECT_NE(message.find(expectedText), std::string::npos) << what << ": '" << message << "'";
+          EXPECT_EQ(message.find("injected test fault") != std::string::npos, comm.rank() == victim) << what;
+        }
+        else if (comm.rank() == 0)
+        {
+          EXPECT_TRUE(sameColor(expected.view(), scene.result.view())) << what << ": the fault never fired";
+        }
+        candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+        if (comm.rank() == 0)
+        {
+          EXPECT_TRUE(sameColor(expected.view(), scene.result.view())) << what << ", the next frame";
+        }
+      }
+    }
+  }
+}
+
 TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)
 {
   Communicator comm(MPI_COMM_WORLD);

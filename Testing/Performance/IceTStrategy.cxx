@@ -4,6 +4,7 @@
 #include <IceTMPI.h>
 
 #include <cstring>
+#include <stdexcept>
 #include <map>
 
 namespace slic::bench
@@ -94,6 +95,13 @@ protected:
         std::memcpy(result.depth, icetImageGetDepthcf(image), size_t(result.pixelCount()) * sizeof(float));
       }
     }
+  }
+
+  // IceT's composite is one collective call that cannot be joined part-way, so a rank that failed
+  // before it ends the job (Strategy aborts when this throws) rather than leave its peers inside it.
+  void finishAfterFailure(const PreparedFrame&, const ConstImageView&, const ImageView&, Statistics&) override
+  {
+    throw std::logic_error("IceT cannot join a composite that its peers have begun without it");
   }
 
 private:
