@@ -31,6 +31,10 @@ endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The message codecs (Compositor/image/MessageCompression), from Debian's liblz4-dev and libzstd-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(Zstd REQUIRED IMPORTED_TARGET libzstd)
 
 if(SLIC_ENABLE_VTK)
   # The component list keeps ParaView from asking for Qt development packages.

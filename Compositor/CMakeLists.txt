@@ -12,6 +12,7 @@ add_library(slic
   schedule/Schedule.cxx
   schedule/VisibilityOrder.cxx
   image/ActivePixels.cxx
+  image/MessageCompression.cxx
   image/Image.cxx
   image/PixelAudit.cxx
   image/SpanPacking.cxx
@@ -19,6 +20,7 @@ add_library(slic
   blend/Blend.cxx
   transport/Communicator.cxx
   strategy/BinarySwapStrategy.cxx
+  strategy/CompressionChoice.cxx
   strategy/DirectSendStrategy.cxx
   strategy/FrameAgreement.cxx
   strategy/PartitionExchange.cxx
@@ -33,7 +35,7 @@ add_library(SLIC::slic ALIAS slic)
 target_include_directories(slic PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/slic>)
-target_link_libraries(slic PUBLIC Eigen3::Eigen MPI::MPI_CXX)
+target_link_libraries(slic PUBLIC Eigen3::Eigen MPI::MPI_CXX PRIVATE PkgConfig::LZ4 PkgConfig::Zstd)
 target_compile_options(slic PRIVATE -Wall -Wextra -Wpedantic)
 # Every rank must compute the same footprints and order from the same doubles: no fused
 # multiply-adds the compiler may or may not choose (GCC's default for C++ is -ffp-contract=fast).

@@ -17,7 +17,7 @@ int largestPowerOfTwoUpTo(int n)
 } // namespace
 
 BinarySwapStrategy::BinarySwapStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator)
+  : Strategy(communicator, options.compression)
   , activePixels_(options.activePixels)
   , exchange_(communicator)
 {
@@ -45,7 +45,7 @@ void BinarySwapStrategy::compositeFrame(
     halvings_.push_back(2);
   }
 
-  exchange_.begin(frame, local, activePixels_, statistics);
+  exchange_.begin(frame, local, activePixels_, frameCompression(), statistics);
   fold(frame, whole, statistics);
   exchangeRadixRounds(exchange_, participants_, halvings_, whole, tags::BinarySwapFirstRound, round_, statistics);
   owned_.resize(size_t(ranks));

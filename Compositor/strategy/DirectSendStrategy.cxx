@@ -4,7 +4,7 @@
 namespace slic
 {
 DirectSendStrategy::DirectSendStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator)
+  : Strategy(communicator, options.compression)
   , activePixels_(options.activePixels)
   , exchange_(communicator)
 {
@@ -27,7 +27,7 @@ void DirectSendStrategy::compositeFrame(
     }
     owned_[size_t(round_.members[size_t(m)])] = piece;
   }
-  exchange_.begin(frame, local, activePixels_, statistics);
+  exchange_.begin(frame, local, activePixels_, frameCompression(), statistics);
   exchange_.exchange(round_, tags::DirectSendRound, statistics);
   exchange_.collect(owned_, result, statistics);
 }

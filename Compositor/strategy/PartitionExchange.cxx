@@ -50,12 +50,16 @@ PixelRange partOf(PixelRange range, int parts, int index)
   return { begin, begin + base + (index < extra ? 1 : 0) };
 }
 
-void PartitionExchange::begin(
-  const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Statistics& statistics)
+void PartitionExchange::begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels,
+  Compression compression, Statistics& statistics)
 {
   frame_ = &frame;
   local_ = local;
   codec_ = RangeCodec(frame.layout, activePixels);
+  if (compressor_.compression() != compression)
+  {
+    compressor_ = MessageCompressor(compression);
+  }
   step_ = 0;
   if (finishing_)
   {
@@ -181,8 +185,8 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
   {
     if (m != mine && receiveCapacity > 0)
     {
-      comm.postReceiveUpTo(receives_, round.members[m], tag, receiveBuffer_.data() + m * receiveCapacity,
-        receiveCapacity, &received_[m]);
+      comm.postCompressedReceiveUpTo(receives_, round.members[m], tag, receiveBuffer_.data() + m * receiveCapacity,
+        receiveCapacity, &received_[m], compressor_);
     }
     progress_.receivesPosted = m + 1;
   }
@@ -194,7 +198,8 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
     {
       uint8_t* begin = sendBuffer_.data() + sendOffset_[m];
       const uint8_t* end = finishing_ ? begin : pack(source, round.pieces[m], begin);
-      comm.postSendUpTo(sends_, round.members[m], tag, begin, size_t(end - begin), sendCapacity);
+      comm.postCompressedSendUpTo(
+        sends_, round.members[m], tag, begin, size_t(end - begin), sendCapacity, compressor_);
     }
     progress_.sendsPosted = m + 1;
   }
@@ -262,8 +267,8 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     if (progress_.sendsPosted == 0)
     {
       const uint8_t* end = finishing_ ? sendBuffer_.data() : pack(source, owned[me], sendBuffer_.data());
-      comm.postSendUpTo(
-        sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity);
+      comm.postCompressedSendUpTo(
+        sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity, compressor_);
       progress_.sendsPosted = 1;
     }
     comm.waitAll(sends_);
@@ -283,8 +288,8 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     const size_t bytes = receiveOffset_[rank + 1] - receiveOffset_[rank];
     if (bytes > 0)
     {
-      comm.postReceiveUpTo(receives_, int(rank), tags::Collect, receiveBuffer_.data() + receiveOffset_[rank], bytes,
-        &received_[rank]);
+      comm.postCompressedReceiveUpTo(receives_, int(rank), tags::Collect,
+        receiveBuffer_.data() + receiveOffset_[rank], bytes, &received_[rank], compressor_);
     }
     progress_.receivesPosted = rank + 1;
   }

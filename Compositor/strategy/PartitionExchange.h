@@ -35,7 +35,8 @@ public:
   int rank() const { return communicator_.rank(); }
 
   // Starts a frame: every rank owns its whole local image, which is audited, since all of it travels.
-  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Statistics& statistics);
+  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Compression compression,
+    Statistics& statistics);
   // Collective over round.members, which holds this rank; tag is the round's own.
   void exchange(const GroupRound& round, int tag, Statistics& statistics);
   // Collective. owned[r] is the piece rank r owns now; together the pieces tile the image.
@@ -70,6 +71,7 @@ private:
   const PreparedFrame* frame_ = nullptr;
   ConstImageView local_;
   RangeCodec codec_;
+  MessageCompressor compressor_; // this frame's codec for every message
   Image working_; // the blended pieces this rank owns, at their places in the image
   bool inWorking_ = false;
   bool finishing_ = false; // in finishAfterFailure: post and complete, pack and blend nothing

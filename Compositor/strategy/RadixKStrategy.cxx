@@ -54,7 +54,7 @@ std::vector<int> radixKFactors(int ranks, int k)
 }
 
 RadixKStrategy::RadixKStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator)
+  : Strategy(communicator, options.compression)
   , activePixels_(options.activePixels)
   , factors_(radixKFactors(communicator.size(), options.radixK))
   , exchange_(communicator)
@@ -65,7 +65,7 @@ void RadixKStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const PixelRange whole{ 0, local.pixelCount() };
-  exchange_.begin(frame, local, activePixels_, statistics);
+  exchange_.begin(frame, local, activePixels_, frameCompression(), statistics);
   exchangeRadixRounds(exchange_, frame.visibilityOrder, factors_, whole, tags::RadixKFirstRound, round_, statistics);
   owned_.resize(frame.visibilityOrder.size());
   for (size_t v = 0; v < owned_.size(); ++v)

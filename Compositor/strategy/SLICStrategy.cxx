@@ -74,7 +74,7 @@ void recordDecode(const uint8_t* end, Statistics& statistics)
 } // namespace
 
 SLICStrategy::SLICStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator)
+  : Strategy(communicator, options.compression)
   , options_(options)
 {
 }
@@ -160,6 +160,10 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const AssignmentPolicy& policy =
     options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
   codec_ = RangeCodec(frame.layout, options_.activePixels);
+  if (compressor_.compression() != frameCompression())
+  {
+    compressor_ = MessageCompressor(frameCompression());
+  }
   // A time series played with a fixed camera: the same inputs give the same schedule.
   const FrameDescription& had = scheduledFor_;
   const bool sameInputs = options_.reuseSchedule && hasSchedule_ && had.width == d.width && had.height == d.height &&
@@ -307,14 +311,15 @@ void SLICStrategy::postReceives()
   {
     if (pieceReceiveCapacity_[rank] > 0)
     {
-      comm.postReceiveUpTo(pieceReceives_, rank, tags::SLICPieces, pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank],
-        pieceReceiveCapacity_[rank], &pieceReceived_[rank]);
+      comm.postCompressedReceiveUpTo(pieceReceives_, rank, tags::SLICPieces,
+        pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank], pieceReceiveCapacity_[rank], &pieceReceived_[rank],
+        compressor_);
     }
     if (resultReceiveCapacity_[rank] > 0)
     {
-      comm.postReceiveUpTo(resultReceives_, rank, tags::SLICResults,
+      comm.postCompressedReceiveUpTo(resultReceives_, rank, tags::SLICResults,
         resultReceiveBuffer_.data() + resultReceiveOffset_[rank], resultReceiveCapacity_[rank],
-        &resultReceived_[rank]);
+        &resultReceived_[rank], compressor_);
     }
   }
   progress_.receivesPosted = true;
@@ -329,8 +334,8 @@ void SLICStrategy::postPieces(Payload payload)
     if (pieceSendCapacity_[rank] > 0)
     {
       const size_t bytes = payload == Payload::Packed ? sendCursor_[rank] - pieceSendOffset_[rank] : 0;
-      comm.postSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank], bytes,
-        pieceSendCapacity_[rank]);
+      comm.postCompressedSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank],
+        bytes, pieceSendCapacity_[rank], compressor_);
     }
     progress_.piecesPostedTo = rank + 1;
   }
@@ -490,8 +495,8 @@ void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
     }
     bytes = size_t(out - resultSendBuffer_.data());
   }
-  communicator().postSendUpTo(
-    sends_, frame.description.hostRank, tags::SLICResults, resultSendBuffer_.data(), bytes, resultSendCapacity_);
+  communicator().postCompressedSendUpTo(sends_, frame.description.hostRank, tags::SLICResults,
+    resultSendBuffer_.data(), bytes, resultSendCapacity_, compressor_);
   progress_.resultPosted = true;
 }
 

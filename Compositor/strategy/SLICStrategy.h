@@ -115,6 +115,7 @@ private:
   FrameDescription scheduledFor_; // what the schedule was computed for, while hasSchedule_
   bool hasSchedule_ = false;
   RangeCodec codec_;
+  MessageCompressor compressor_; // this frame's codec for every message
 
   // Per peer: capacities, offsets into the matching buffer, and the bytes that travelled.
   std::vector<size_t> pieceSendCapacity_, pieceSendOffset_;

@@ -17,12 +17,12 @@ PhaseSeconds maxima(const PhaseSeconds& a, const PhaseSeconds& b)
 } // namespace
 
 // Gathering, rather than reducing, keeps it to one collective for sums, maxima, the faults and
-// the per-rank phase times alike; the records are 112 bytes a rank.
+// the per-rank phase times alike; the records are 128 bytes a rank.
 void summarize(Communicator& communicator, const Statistics& local, int hostRank, FrameSummary& summary)
 {
   const RankFigures mine{ local.seconds, local.traffic.bytesSent, local.traffic.messagesSent,
     local.traffic.bytesReceived, local.spans, local.blendedPixels, local.invalidInput.invalidPixels,
-    local.pixelsOutsideFootprint, local.faults.bits() };
+    local.pixelsOutsideFootprint, local.faults.bits(), local.traffic.payloadBytesSent, local.traffic.codecSeconds };
   std::vector<RankFigures> all = std::move(summary.perRank); // keeps its capacity from frame to frame
   all.resize(size_t(communicator.size()));
   communicator.allGather(&mine, sizeof(mine), all.data());
@@ -41,6 +41,9 @@ void summarize(Communicator& communicator, const Statistics& local, int hostRank
     summary.invalidPixelsTotal += r.invalidPixels;
     summary.pixelsOutsideFootprintTotal += r.outsideFootprint;
     summary.faults.add(ProblemSet::fromBits(r.faults), rank);
+    summary.payloadBytesSentTotal += r.payloadBytesSent;
+    summary.bytesReceivedMaxRank = std::max(summary.bytesReceivedMaxRank, r.bytesReceived);
+    summary.codecSecondsMaxRank = std::max(summary.codecSecondsMaxRank, r.codecSeconds);
     if (rank == hostRank)
     {
       summary.bytesIntoHost = r.bytesReceived;

@@ -38,6 +38,8 @@ struct RankFigures
 {
   PhaseSeconds seconds;
   uint64_t bytesSent, messagesSent, bytesReceived, spans, blendedPixels, invalidPixels, outsideFootprint, faults;
+  uint64_t payloadBytesSent;
+  double codecSeconds;
 };
 
 // The figures a benchmark reports, identical on every rank.
@@ -55,6 +57,9 @@ struct FrameSummary
   uint64_t blendedPixelsMaxRank = 0;
   uint64_t invalidPixelsTotal = 0;       // over every rank's audit
   uint64_t pixelsOutsideFootprintTotal = 0;
+  uint64_t payloadBytesSentTotal = 0; // before compression
+  uint64_t bytesReceivedMaxRank = 0;
+  double codecSecondsMaxRank = 0.0;
   Verdict faults; // every rank's faults; clean when the exchange succeeded everywhere
 };
 

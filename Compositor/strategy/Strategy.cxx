@@ -64,6 +64,7 @@ const Statistics& Strategy::compositeAgreed(
   communicator_.resetTraffic();
   const double start = communicator_.now();
   localFailure_.clear();
+  frameCompression_ = compressionChoice_.forNextFrame();
   try
   {
     compositeFrame(frame, local, result, statistics_);
@@ -82,10 +83,13 @@ const Statistics& Strategy::compositeAgreed(
   statistics_.traffic.messagesSent += counted.messagesSent;
   statistics_.traffic.bytesReceived += counted.bytesReceived;
   statistics_.traffic.messagesReceived += counted.messagesReceived;
+  statistics_.traffic.payloadBytesSent += counted.payloadBytesSent;
+  statistics_.traffic.codecSeconds += counted.codecSeconds;
   statistics_.seconds.validate = frame.agreementSeconds;
   statistics_.seconds.total = communicator_.now() - start + statistics_.seconds.validate;
   statistics_.faults = ProblemSet::fromBits(statistics_.faults.bits() | frame.deferred.bits());
   summarize(communicator_, statistics_, frame.description.hostRank, summary_);
+  compressionChoice_.learn(frameCompression_, summary_);
   if (!summary_.faults.isClean())
   {
     throw FrameError(support().name, summary_.faults, nullptr, localFailure_);

@@ -2,6 +2,7 @@
 // The one interface every compositing algorithm implements, after IceT's single-image strategies:
 // given the frame description and this rank's image, leave the final image on the host and
 // report what it cost. Strategies keep their scratch buffers across frames.
+#include "strategy/CompressionChoice.h"
 #include "strategy/FrameAgreement.h"
 #include "strategy/Statistics.h"
 
@@ -35,12 +36,19 @@ struct StrategyOptions
   // Keep the schedule while the camera, bounds, size, margin and host are those it was made for
   // (slic): a time series played with a fixed camera schedules once.
   bool reuseSchedule = true;
+  // Lossless compression of every message after packing (slic and the partition strategies).
+  Compression compression = Compression::Off;
 };
 
 class Strategy
 {
 public:
-  explicit Strategy(Communicator& communicator) : communicator_(communicator) {}
+  // compression: the option for this strategy's messages (Auto chooses per frame).
+  explicit Strategy(Communicator& communicator, Compression compression = Compression::Off)
+    : communicator_(communicator)
+    , compressionChoice_(compression)
+  {
+  }
   virtual ~Strategy() = default;
   Strategy(const Strategy&) = delete;
   Strategy& operator=(const Strategy&) = delete;
@@ -68,6 +76,9 @@ public:
   Communicator& communicator() const { return communicator_; }
 
 protected:
+  // The codec this frame's messages use: the option, or what auto chose from earlier frames.
+  Compression frameCompression() const { return frameCompression_; }
+
   // Throws FrameError only when every rank throws it together, before any message is posted.
   // Anything else it throws is this rank's alone, and finishAfterFailure follows.
   virtual void compositeFrame(
@@ -89,6 +100,8 @@ private:
   Statistics statistics_;
   FrameSummary summary_;
   std::string localFailure_; // what this rank's compositeFrame threw, this frame
+  CompressionChoice compressionChoice_;
+  Compression frameCompression_ = Compression::Off;
 };
 
 enum class Algorithm

@@ -74,6 +74,49 @@ void Communicator::postSendUpTo(
     ++traffic_.messagesSent;
   }
   traffic_.bytesSent += bytes;
+  traffic_.payloadBytesSent += bytes;
+}
+
+uint8_t* RequestSet::stage(size_t bytes)
+{
+  if (stagingUsed_ == staging_.size())
+  {
+    staging_.emplace_back(); // moving the others keeps their buffers where pending requests point
+  }
+  std::vector<uint8_t>& buffer = staging_[stagingUsed_++];
+  buffer.resize(bytes);
+  return buffer.data();
+}
+
+void Communicator::postCompressedSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes,
+  size_t capacity, MessageCompressor& compressor)
+{
+  if (!compressor.compresses() || capacity == 0)
+  {
+    postSendUpTo(set, destination, tag, data, bytes, capacity);
+    return;
+  }
+  const double start = now();
+  uint8_t* message = set.stage(compressor.capacity(capacity));
+  const size_t length = compressor.compress(static_cast<const uint8_t*>(data), bytes, message);
+  traffic_.codecSeconds += now() - start;
+  postSendUpTo(set, destination, tag, message, length, compressor.capacity(capacity));
+  traffic_.payloadBytesSent = traffic_.payloadBytesSent - length + bytes; // it counted the message
+}
+
+void Communicator::postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity,
+  size_t* received, MessageCompressor& compressor)
+{
+  if (!compressor.compresses() || capacity == 0)
+  {
+    postReceiveUpTo(set, source, tag, data, capacity, received);
+    return;
+  }
+  const size_t wire = compressor.capacity(capacity);
+  uint8_t* staging = set.stage(wire);
+  set.compressedReceives_.push_back({ &compressor, staging, 0, static_cast<uint8_t*>(data), capacity, received });
+  *received = 0;
+  postReceiveUpTo(set, source, tag, staging, wire, &set.compressedReceives_.back().arrived);
 }
 
 void Communicator::postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received)
@@ -120,6 +163,25 @@ void Communicator::waitAll(RequestSet& set)
   }
   set.requests_.clear();
   set.receivedBytes_.clear();
+  decompressReceived(set);
+}
+
+void Communicator::decompressReceived(RequestSet& set)
+{
+  const double start = now();
+  for (RequestSet::CompressedReceive& message : set.compressedReceives_)
+  {
+    size_t payload = 0;
+    const bool decoded = message.compressor->decompress(
+      message.staging, message.arrived, message.payload, message.payloadCapacity, &payload);
+    *message.received = decoded ? payload : 0;
+  }
+  if (!set.compressedReceives_.empty())
+  {
+    traffic_.codecSeconds += now() - start;
+  }
+  set.compressedReceives_.clear();
+  set.stagingUsed_ = 0;
 }
 
 void Communicator::barrier()

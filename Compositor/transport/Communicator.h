@@ -2,9 +2,12 @@
 // The only code that talks to MPI. Nonblocking point-to-point messages of any size (split below
 // 2^31 bytes), of known or bounded length, a few small collectives, and counters of everything
 // sent and received.
+#include "image/MessageCompression.h"
+
 #include <mpi.h>
 
 #include <cstddef>
+#include <deque>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,10 +17,12 @@ namespace slic
 
 struct TrafficCounters
 {
-  uint64_t bytesSent = 0;
+  uint64_t bytesSent = 0; // on the wire, after compression
   uint64_t messagesSent = 0;
   uint64_t bytesReceived = 0;
   uint64_t messagesReceived = 0;
+  uint64_t payloadBytesSent = 0; // before compression; bytesSent where nothing is compressed
+  double codecSeconds = 0.0;     // compressing and decompressing
 };
 
 // Requests posted together and completed together.
@@ -28,9 +33,24 @@ public:
 
 private:
   friend class Communicator;
+  // A compressed message received into staging, decompressed into the caller's buffer on completion.
+  struct CompressedReceive
+  {
+    MessageCompressor* compressor;
+    uint8_t* staging;
+    size_t arrived; // what its requests add up to
+    uint8_t* payload;
+    size_t payloadCapacity;
+    size_t* received;
+  };
+  uint8_t* stage(size_t bytes);
+
   std::vector<MPI_Request> requests_;
   std::vector<size_t*> receivedBytes_; // per request: where a bounded receive adds its length
   std::vector<MPI_Status> statuses_;
+  std::deque<CompressedReceive> compressedReceives_; // a deque: requests point into it
+  std::vector<std::vector<uint8_t>> staging_;         // compressed messages, kept across frames
+  size_t stagingUsed_ = 0;
 };
 
 class Communicator
@@ -44,6 +64,8 @@ public:
 
   int rank() const { return rank_; }
   int size() const { return size_; }
+  // For a library that speaks MPI itself (IceT, in the benchmarks), over the same ranks.
+  MPI_Comm handle() const { return comm_; }
 
   // Zero-byte messages are not sent: a schedule never posts one on either side.
   void postSend(RequestSet& set, int destination, int tag, const void* data, size_t bytes);
@@ -53,6 +75,13 @@ public:
   // holds the length that arrived. bytes must not exceed capacity.
   void postSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity);
   void postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received);
+  // The same, compressed on the wire by compressor (both sides use the same codec; one that is off
+  // passes through; a capacity of zero sends nothing, as uncompressed). A received message that
+  // does not decompress is handed over as zero bytes, which no packed span reads as.
+  void postCompressedSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes,
+    size_t capacity, MessageCompressor& compressor);
+  void postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received,
+    MessageCompressor& compressor);
   void waitAll(RequestSet& set);
 
   void barrier();
@@ -80,6 +109,8 @@ public:
   static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
 
 private:
+  void decompressReceived(RequestSet& set);
+
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0;
   int size_ = 1;

@@ -19,12 +19,14 @@ struct StrategyConfig
     text += name == "slic" && options.assignment == AssignmentRule::Paper ? "+paper" : "";
     text += options.checkFootprints ? "+footprint-check" : "";
     text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";
+    text += options.compression != Compression::Off ? std::string("+") + nameOf(options.compression) : "";
     return text;
   }
 };
 
-// Every compositing strategy, dense and active-pixel encoded; radix-k also at k = 2 and k = 3.
-// Tests count pixels outside the footprints always.
+// Every compositing strategy, dense and active-pixel encoded; radix-k also at k = 2 and k = 3;
+// SLIC with each codec and direct send with LZ4 (the codecs sit below every strategy alike, so
+// one baseline stands for the others). Tests count pixels outside the footprints always.
 inline std::vector<StrategyConfig> allStrategyConfigs()
 {
   std::vector<StrategyConfig> configs;
@@ -51,6 +53,19 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
       radix.radixK = k;
       configs.push_back({ "radix-k", radix });
     }
+    for (const Compression compression : { Compression::LZ4, Compression::Zstd, Compression::Auto })
+    {
+      StrategyOptions compressed;
+      compressed.activePixels = activePixels;
+      compressed.checkFootprints = true;
+      compressed.checkAgreement = true;
+      compressed.compression = compression;
+      configs.push_back({ "slic", compressed });
+    }
+    StrategyOptions directLZ4;
+    directLZ4.activePixels = activePixels;
+    directLZ4.compression = Compression::LZ4;
+    configs.push_back({ "direct-send", directLZ4 });
   }
   return configs;
 }

@@ -50,6 +50,7 @@ const char* usage()
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
          "                  [--footprint-check [on|off|both]] [--reuse-schedule]\n"
+         "                  [--compression off,lz4,zstd,auto]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
@@ -151,6 +152,22 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
       options.policies = splitList(value);
       ok = !options.policies.empty() && std::all_of(options.policies.begin(), options.policies.end(),
         [](const std::string& policy) { return policy == "paper" || policy == "host-aware"; });
+    }
+    else if (flag == "--compression")
+    {
+      options.compressions.clear();
+      for (const std::string& name : splitList(value))
+      {
+        try
+        {
+          options.compressions.push_back(compressionNamed(name.c_str()));
+        }
+        catch (const std::invalid_argument&)
+        {
+          ok = false;
+        }
+      }
+      ok = ok && !options.compressions.empty();
     }
     else if (flag == "--format")
     {

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line options shared by the benchmarks.
 #include "image/Image.h"
+#include "image/MessageCompression.h"
 
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ struct BenchOptions
   std::vector<bool> activePixels{ false }; // --rle: on, off or both
   std::vector<std::string> policies{ "host-aware" }; // slic's assignment: host-aware, paper
   std::vector<bool> footprintChecks{ false };   // slic: --footprint-check on, off or both
+  std::vector<Compression> compressions{ Compression::Off }; // --compression off,lz4,zstd,auto
   // slic: keep the schedule from frame to frame of a view (--reuse-schedule). Off by default, so
   // that a view's repeated frames time what a moving camera costs.
   bool reuseSchedule = false;

@@ -31,7 +31,7 @@ public:
     , singleImageStrategy_(singleImageStrategy)
     , name_(std::move(name))
   {
-    iceTCommunicator_ = icetCreateMPICommunicator(MPI_COMM_WORLD);
+    iceTCommunicator_ = icetCreateMPICommunicator(communicator.handle());
     context_ = icetCreateContext(iceTCommunicator_);
   }
   ~IceTStrategy() override
@@ -87,6 +87,7 @@ protected:
     IceTInt bytes = 0;
     icetGetIntegerv(ICET_BYTES_SENT, &bytes);
     statistics.traffic.bytesSent = uint64_t(bytes);
+    statistics.traffic.payloadBytesSent = uint64_t(bytes);
     if (communicator().rank() == d.hostRank)
     {
       std::memcpy(result.color, icetImageGetColorcub(image), result.colorBytes);

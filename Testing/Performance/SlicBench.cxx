@@ -77,7 +77,8 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
 const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,view,time_s,schedule_s,bytes_sent_total,"
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
-                        "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check\n";
+                        "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check,"
+                        "compression,payload_bytes_sent_total,codec_s_max_rank\n";
 
 void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, const FrameDescription& frame,
   PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
@@ -94,13 +95,15 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const std::string bytesReceived = iceT ? "" : std::to_string(m.bytesReceivedMaxRank);
   const std::string messagesReceived = iceT ? "" : std::to_string(m.messagesReceivedMaxRank);
   const std::string blended = iceT ? "" : std::to_string(s.blendedPixelsMaxRank);
-  std::fprintf(out, "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d\n",
+  std::fprintf(out,
+    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e\n",
     config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
     frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
     (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
-    (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0);
+    (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0, nameOf(config.options.compression),
+    (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank);
 }
 
 struct Totals
@@ -143,8 +146,22 @@ std::unique_ptr<Strategy> makeStrategy(const testing::StrategyConfig& config, Co
   return createStrategy(config.name, comm, config.options);
 }
 
-// Each algorithm with each encoding asked for; slic also with each assignment policy. The
-// reference has no options.
+template <typename A, typename B>
+std::vector<std::pair<A, B>> pairsOf(const std::vector<A>& as, const std::vector<B>& bs)
+{
+  std::vector<std::pair<A, B>> pairs;
+  for (const A& a : as)
+  {
+    for (const B& b : bs)
+    {
+      pairs.emplace_back(a, b);
+    }
+  }
+  return pairs;
+}
+
+// Each algorithm with each encoding and compression asked for; slic also with each assignment
+// policy. The reference has no options.
 std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
 {
   std::vector<testing::StrategyConfig> configs;
@@ -162,9 +179,10 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
     {
       for (const std::string& policy : policies)
       {
-        for (const bool check : checks)
+        for (const auto& [check, compression] : pairsOf(checks, options.compressions))
         {
           StrategyOptions strategyOptions;
+          strategyOptions.compression = compression;
           strategyOptions.activePixels = activePixels;
           strategyOptions.radixK = options.radixK;
           strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;

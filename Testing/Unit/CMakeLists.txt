@@ -2,6 +2,7 @@ set(unit_tests
   TestActivePixels
   TestBlend
   TestGeometry
+  TestMessageCompression
   TestSchedule
   TestVisibilityOrder
 )
