@@ -1,8 +1,9 @@
 // libFuzzer target: a received message of arbitrary bytes read as a sequence of packed spans,
-// dense or active-pixel encoded, the way SLIC and the partition strategies read their receive
-// buffers. The reader must reject what does not decode and never touch memory outside the message
-// or the image (AddressSanitizer watches both).
+// dense or active-pixel encoded, and possibly compressed, the way SLIC and the partition
+// strategies read their receive buffers. The reader must reject what does not decode and never
+// touch memory outside the message, the payload or the image (AddressSanitizer watches all three).
 #include "blend/Accumulate.h"
+#include "image/MessageCompression.h"
 #include "image/RangeCodec.h"
 
 #include <cstdlib>
@@ -24,11 +25,34 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   image.clear();
   ImageView view = image.view();
   // Spans as SLIC would read them: one per row, of a length taken from the row's index.
+  const auto spanStart = [&](int y) { return (y * 7) % width; };
   const uint8_t* wire = data + 4;
   const uint8_t* end = data + size;
+  // A compressed message is first decompressed into a payload of the capacity its spans bound.
+  const Compression compression = Compression(data[2] / 4 % 3);
+  std::vector<uint8_t> payload;
+  if (compression != Compression::Off)
+  {
+    size_t capacity = 0;
+    for (int y = 0; y < height; ++y)
+    {
+      capacity += codec.capacity(width - spanStart(y));
+    }
+    payload.resize(capacity);
+    MessageCompressor compressor(compression);
+    size_t length = 0;
+    if (!compressor.decompress(wire, size_t(end - wire), payload.data(), capacity, &length))
+    {
+      return 0;
+    }
+    // Exactly the bytes that arrived, so that AddressSanitizer sees a read past them.
+    payload = std::vector<uint8_t>(payload.begin(), payload.begin() + std::ptrdiff_t(length));
+    wire = payload.data();
+    end = payload.data() + payload.size();
+  }
   for (int y = 0; y < height && wire; ++y)
   {
-    const int x0 = (y * 7) % width, x1 = width;
+    const int x0 = spanStart(y), x1 = width;
     const size_t pixel = size_t(y) * size_t(width) + size_t(x0);
     const uint8_t* next = accumulatePacked(codec, wire, end, size_t(x1 - x0),
       view.color + pixel * layout.colorBytes(), layout.hasDepth() ? view.depth + pixel : nullptr, y % 2 == 0);
