@@ -54,7 +54,7 @@ const char* usage()
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
-         "                           [--data DIR] [--csv PATH]\n";
+         "                           [--data DIR] [--csv PATH] [--picture PNG]\n";
 }
 
 std::string volumePath(const BenchOptions& options)
@@ -185,6 +185,10 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     else if (flag == "--csv")
     {
       options.csvPath = value;
+    }
+    else if (flag == "--picture")
+    {
+      options.picturePath = value;
     }
     else if (flag == "--png-dir")
     {

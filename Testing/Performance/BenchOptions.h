@@ -33,6 +33,7 @@ struct BenchOptions
   std::string dataDirectory;   // of ct.vti and mri.vti; default the build's Data
   std::string csvPath;
   std::string pngDirectory;
+  std::string picturePath; // slic-schedule-bench: the first view's schedule as a PNG (--picture)
   std::string imageCache; // directory of pre-rendered views (ImageCache.h); empty: render each run
   bool prerender = false; // only fill imageCache, composite nothing
 };

@@ -16,14 +16,14 @@ if(SLIC_ENABLE_VTK)
   target_link_libraries(slic-bench PRIVATE ParaView::vtkIceTCore ParaView::vtkIceTMPI)
 endif()
 
-add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx)
+add_executable(slic-schedule-bench ScheduleBench.cxx BenchOptions.cxx LowerBounds.cxx SchedulePicture.cxx)
 target_link_libraries(slic-schedule-bench PRIVATE slic_testing)
 if(SLIC_ENABLE_VTK)
   # The volume scenes' blocks and cameras (--scene ct|mri); it never renders.
-  target_sources(slic-schedule-bench PRIVATE VolumeScene.cxx)
+  target_sources(slic-schedule-bench PRIVATE VolumeScene.cxx PNGOutput.cxx)
   target_compile_definitions(slic-schedule-bench PRIVATE SLIC_BENCH_VOLUMES=1
     SLIC_DEFAULT_DATA_DIRECTORY="${CMAKE_BINARY_DIR}/Data")
-  target_link_libraries(slic-schedule-bench PRIVATE VTK::IOXML VTK::CommonDataModel VTK::ImagingCore
+  target_link_libraries(slic-schedule-bench PRIVATE VTK::IOImage VTK::IOXML VTK::CommonDataModel VTK::ImagingCore
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
   vtk_module_autoinit(TARGETS slic-schedule-bench MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 endif()
@@ -39,7 +39,8 @@ add_test(NAME mpi.slic-bench.smoke
 set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
 add_test(NAME unit.slic-schedule-bench.smoke
-  COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3)
+  COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3
+          --picture ${CMAKE_CURRENT_BINARY_DIR}/schedule-smoke.png)
 set_tests_properties(unit.slic-schedule-bench.smoke PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME mpi.slic-soak.smoke
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 --oversubscribe $<TARGET_FILE:slic-soak>

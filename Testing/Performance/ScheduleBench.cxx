@@ -5,10 +5,12 @@
 // volume is never rendered and no X display is needed (the paper's Figures 11 and 12 at 120 views).
 #include "BenchOptions.h"
 #include "LowerBounds.h"
+#include "SchedulePicture.h"
 #include "SyntheticScene.h"
 #include "schedule/AssignmentPolicy.h"
 #include "schedule/FrameScheduler.h"
 #ifdef SLIC_BENCH_VOLUMES
+#include "PNGOutput.h"
 #include "VolumeScene.h"
 #endif
 
@@ -111,6 +113,23 @@ std::FILE* openCsv(const std::string& path, std::string& error)
     csv);
   return csv;
 }
+// The host's schedule (every span) with every footprint outlined.
+bool writePicture(const FrameScheduler& scheduler, const BenchOptions& options)
+{
+#ifdef SLIC_BENCH_VOLUMES
+  const Image picture =
+    drawSchedulePicture(scheduler.schedule(), scheduler.footprints(), options.width, options.height);
+  if (writePNG(picture.view(), options.picturePath))
+  {
+    std::printf("wrote %s\n", options.picturePath.c_str());
+    return true;
+  }
+  std::fprintf(stderr, "slic-schedule-bench: error: cannot write %s\n", options.picturePath.c_str());
+#else
+  std::fprintf(stderr, "slic-schedule-bench: error: --picture writes PNG through VTK, which this build lacks\n");
+#endif
+  return false;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -149,6 +168,10 @@ int main(int argc, char** argv)
       mostSpans = std::max(mostSpans, double(scheduler.schedule().spans.size()));
     }
     hostTimes.push_back(secondsToSchedule(scheduler, bounds, view, 0, true));
+    if (v == 0 && !options.picturePath.empty() && !writePicture(scheduler, options))
+    {
+      return 2;
+    }
     spans.push_back(double(scheduler.schedule().spans.size()));
     worstRankTimes.push_back(worst);
     meanRankTimes.push_back(options.blocks > 1 ? sum / (options.blocks - 1) : 0.0);
