@@ -31,6 +31,10 @@ const slic::Problem NoRenderer = slic::callerProblem(2);
 const slic::Problem MissingDepth = slic::callerProblem(3);
 const slic::Problem VolumeWithoutDepth = slic::callerProblem(4);
 const slic::Problem BadOption = slic::callerProblem(5);
+static_assert(int(slic::Compression::LZ4) == vtkSLICStrategyCompositer::COMPRESSION_LZ4 &&
+    int(slic::Compression::Zstd) == vtkSLICStrategyCompositer::COMPRESSION_ZSTD &&
+    int(slic::Compression::Auto) == vtkSLICStrategyCompositer::COMPRESSION_AUTO,
+  "the compositer's compression values are slic's");
 const slic::Problem OutOfMemory = slic::callerProblem(6);
 const slic::Problem DrawnOutsideBounds = slic::callerProblem(7);
 
@@ -44,7 +48,8 @@ const char* describe(slic::Problem problem)
     "z-buffer compositing needs zBuf with one depth per pixel",
     "the image has colour where it has no depth, as a volume does: nearest-depth compositing would drop it; "
     "turn OrderedCompositing on, with SetRenderer and SetLocalBounds",
-    "an option of the compositer is out of range (radix-k's RadixK must be at least 2)",
+    "an option of the compositer is out of range (radix-k's RadixK must be at least 2; Compression is "
+    "0 to 3)",
     "the host could not allocate the final image",
     "a rank drew data that its bounds do not hold (SetDrawsOutsideBounds)",
   };
@@ -250,10 +255,20 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
   options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
   options.checkFootprints = self.FootprintCheck;
   options.checkAgreement = self.FootprintCheck;
+  const bool knownCompression =
+    self.Compression >= COMPRESSION_OFF && self.Compression <= COMPRESSION_AUTO;
+  options.compression = knownCompression ? slic::Compression(self.Compression) : slic::Compression::Off;
   const slic::StrategyOptions& had = this->StrategyOptions;
   const bool same = this->HasStrategyOptions && had.activePixels == options.activePixels &&
     had.radixK == options.radixK && had.assignment == options.assignment &&
-    had.checkFootprints == options.checkFootprints && had.checkAgreement == options.checkAgreement;
+    had.checkFootprints == options.checkFootprints && had.checkAgreement == options.checkAgreement &&
+    had.compression == options.compression;
+  if (!knownCompression)
+  {
+    this->HasStrategyOptions = false; // so that a valid value later rebuilds it
+    this->Strategy.reset();
+    return nullptr;
+  }
   if (!same)
   {
     this->StrategyOptions = options;
@@ -549,6 +564,7 @@ void vtkSLICStrategyCompositer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Algorithm: " << this->Algorithm << "\n";
   os << indent << "OrderedCompositing: " << this->OrderedCompositing << "\n";
   os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
+  os << indent << "Compression: " << this->Compression << "\n";
   os << indent << "MarginPixels: " << this->MarginPixels << "\n";
   os << indent << "HostRank: " << this->HostRank << "\n";
   os << indent << "LocalBounds: " << this->LocalBounds[0] << " " << this->LocalBounds[1] << " "

@@ -101,6 +101,28 @@ public:
 
   ///@{
   /**
+   * Lossless compression of every message after packing: COMPRESSION_OFF (the default),
+   * COMPRESSION_LZ4, COMPRESSION_ZSTD, or COMPRESSION_AUTO, which chooses per frame from the
+   * measured link and codec, the same on every rank. Pays on links slower than the codec; the
+   * reference strategy never compresses. Any other value is an error on every rank.
+   */
+  enum CompressionValues
+  {
+    COMPRESSION_OFF = 0,
+    COMPRESSION_LZ4 = 1,
+    COMPRESSION_ZSTD = 2,
+    COMPRESSION_AUTO = 3
+  };
+  vtkSetMacro(Compression, int);
+  vtkGetMacro(Compression, int);
+  void SetCompressionToOff() { this->SetCompression(COMPRESSION_OFF); }
+  void SetCompressionToLZ4() { this->SetCompression(COMPRESSION_LZ4); }
+  void SetCompressionToZstd() { this->SetCompression(COMPRESSION_ZSTD); }
+  void SetCompressionToAuto() { this->SetCompression(COMPRESSION_AUTO); }
+  ///@}
+
+  ///@{
+  /**
    * Whole pixels by which each rank's footprint is dilated, for renderers that draw past their
    * bounds. Must not be negative. Default 1: VTK's GPU volume ray caster draws up to one pixel
    * beyond the pixel-centre footprint of a block's bounds.
@@ -194,6 +216,7 @@ protected:
   double LocalBounds[6] = { 1, -1, 1, -1, 1, -1 };
   bool OrderedCompositing = false;
   bool ActivePixelEncoding = false;
+  int Compression = COMPRESSION_OFF;
   int MarginPixels = 1;
   int HostRank = 0;
   bool FootprintCheck = false;
