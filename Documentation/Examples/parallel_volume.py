@@ -39,6 +39,12 @@ COMPOSITERS = {
     "binary-swap": slic.vtkBinarySwapCompositer,
     "radix-k": slic.vtkRadixKCompositer,
 }
+COMPRESSIONS = {
+    "off": slic.vtkSLICStrategyCompositer.COMPRESSION_OFF,
+    "lz4": slic.vtkSLICStrategyCompositer.COMPRESSION_LZ4,
+    "zstd": slic.vtkSLICStrategyCompositer.COMPRESSION_ZSTD,
+    "auto": slic.vtkSLICStrategyCompositer.COMPRESSION_AUTO,
+}
 DEFAULT_DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "Data")
 
 
@@ -51,6 +57,8 @@ def parse():
     parser.add_argument("--data", default=os.environ.get("SLIC_DATA", DEFAULT_DATA), help="directory of ct.vti, mri.vti")
     parser.add_argument("--view", type=int, default=0, help="which of the fixed views (0-5)")
     parser.add_argument("--rle", action="store_true", help="active-pixel encoding")
+    parser.add_argument("--compression", choices=list(COMPRESSIONS), default="off",
+                        help="lossless compression of every message")
     parser.add_argument("--frames", type=int, default=1)
     args = parser.parse_args()
     try:
@@ -156,13 +164,14 @@ class BlockRenderer:
         self.window.GetRGBACharPixelData(0, 0, self.width - 1, self.height - 1, 0, image)
 
 
-def make_compositer(algorithm, controller, block, rle=False):
+def make_compositer(algorithm, controller, block, rle=False, compression="off"):
     compositer = COMPOSITERS[algorithm]()
     compositer.SetController(controller)
     compositer.SetRenderer(block.renderer)
     compositer.SetLocalBounds(*block.bounds())
     compositer.OrderedCompositingOn()
     compositer.SetActivePixelEncoding(rle)
+    compositer.SetCompression(COMPRESSIONS[compression])
     return compositer
 
 
@@ -184,7 +193,7 @@ def main():
                   "(run under xvfb-run -a -s -noreset)", file=sys.stderr)
         return 1
     block = BlockRenderer(path, args.volume, rank, ranks, args.width, args.height)
-    compositer = make_compositer(args.algorithm, controller, block, args.rle)
+    compositer = make_compositer(args.algorithm, controller, block, args.rle, args.compression)
     image, scratch = vtkUnsignedCharArray(), vtkUnsignedCharArray()
     for frame in range(args.frames):
         block.render(args.view, image)
@@ -193,7 +202,8 @@ def main():
             if compositer.GetLastError():
                 return 1
         if rank == 0:
-            print(f"frame {frame + 1}/{args.frames}: {args.algorithm}{'+rle' if args.rle else ''} on {ranks} ranks, "
+            options = ("+rle" if args.rle else "") + ("" if args.compression == "off" else "+" + args.compression)
+            print(f"frame {frame + 1}/{args.frames}: {args.algorithm}{options} on {ranks} ranks, "
                   f"{compositer.GetCompositeTime():.4f} s, {compositer.GetBytesSentTotal()} bytes sent, "
                   f"{compositer.GetBytesIntoHost()} into the host, {compositer.GetMessagesTotal()} messages",
                   flush=True)

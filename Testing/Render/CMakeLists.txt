@@ -57,6 +57,18 @@ foreach(algorithm slic direct-send binary-swap radix-k)
   set_tests_properties(python.parallel_volume.${algorithm} PROPERTIES LABELS python TIMEOUT 600 PROCESSORS 2
     ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:")
 endforeach()
+# Compression is lossless: the same baseline, through the compositers' Compression option.
+foreach(variant "slic+rle+lz4;slic;--rle --compression lz4" "direct-send+zstd;direct-send;--compression zstd"
+                "slic+auto;slic;--compression auto --frames 4")
+  list(GET variant 0 name)
+  list(GET variant 1 algorithm)
+  list(GET variant 2 flags)
+  set(image ${CMAKE_BINARY_DIR}/Testing/parallel_volume-${name}.png)
+  add_test(NAME python.parallel_volume.${name}
+    COMMAND sh -c "rm -f '${image}' && '${MPIEXEC_EXECUTABLE}' -n 4 --oversubscribe ${python} '${example}' --algorithm ${algorithm} ${flags} --size 256x256 --data '${CMAKE_BINARY_DIR}/Data' --output '${image}' && ${python} '${CMAKE_CURRENT_SOURCE_DIR}/image_difference.py' '${image}' '${baselines}/ct-np4-view0.png'")
+  set_tests_properties(python.parallel_volume.${name} PROPERTIES LABELS python TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:")
+endforeach()
 
 # slic-bench on the real volumes must at least run: tiny smoke runs, not timed.
 foreach(scene ct mri)
