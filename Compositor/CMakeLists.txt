@@ -26,6 +26,7 @@ add_library(slic
   strategy/PartitionExchange.cxx
   strategy/RadixKStrategy.cxx
   strategy/ReferenceStrategy.cxx
+  strategy/SLICPlan.cxx
   strategy/SLICStrategy.cxx
   strategy/Statistics.cxx
   strategy/Strategy.cxx

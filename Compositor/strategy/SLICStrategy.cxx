@@ -79,6 +79,8 @@ SLICStrategy::SLICStrategy(Communicator& communicator, const StrategyOptions& op
 {
 }
 
+// The paper's compositing step: plan from the schedule, post every receive, pack and post the
+// pieces, blend the overlap spans, send their results to the host, which assembles the image.
 void SLICStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
@@ -99,20 +101,20 @@ void SLICStrategy::compositeFrame(
   const double scheduled = comm.now();
   statistics.seconds.schedule = scheduled - start;
 
-  sizeMessages(frame);
+  planExchange(frame);
   postReceives();
-  planAndPack(frame, local, result, statistics);
+  pack(frame, local, statistics);
   postPieces(Payload::Packed);
   if (isHost)
   {
     clearToBackground(result, frame.description.mode);
   }
   comm.waitAll(pieceReceives_);
-  locate(pieceSlots_, pieceReceiveBuffer_, pieceReceiveOffset_, pieceReceived_, statistics);
+  locate(plan_.pieceSlots, pieceReceiveBuffer_, pieceReceiveOffset_, pieceReceived_, statistics);
   const double exchanged = comm.now();
   statistics.seconds.exchange = exchanged - scheduled;
 
-  blendSpans(frame, local, statistics);
+  blendSpans(frame, local, result, statistics);
   postResult(frame, Payload::Packed);
   const double blended = comm.now();
   statistics.seconds.blend = blended - exchanged;
@@ -120,7 +122,7 @@ void SLICStrategy::compositeFrame(
   comm.waitAll(resultReceives_);
   if (isHost)
   {
-    locate(resultSlots_, resultReceiveBuffer_, resultReceiveOffset_, resultReceived_, statistics);
+    locate(plan_.resultSlots, resultReceiveBuffer_, resultReceiveOffset_, resultReceived_, statistics);
     assemble(frame, local, result, statistics);
   }
   comm.waitAll(sends_);
@@ -139,7 +141,7 @@ void SLICStrategy::finishAfterFailure(
   if (!progress_.receivesPosted)
   {
     computeSchedule(frame);
-    sizeMessages(frame);
+    planExchange(frame);
     postReceives();
   }
   postPieces(Payload::Empty);
@@ -233,75 +235,22 @@ void SLICStrategy::countPixelsOutsideFootprint(
   statistics.pixelsOutsideFootprint = outside;
 }
 
-SLICStrategy::SpanRole SLICStrategy::roleOf(const Span& span, int32_t me, int32_t host) const
+// The plan, and buffers for every message it sizes.
+void SLICStrategy::planExchange(const PreparedFrame& frame)
 {
-  SpanRole role;
-  const int32_t* cover = schedule().cover(span);
-  const bool mine = me != host || schedule().covers(span, me);
-  if (mine && span.coverCount == 1)
-  {
-    role.sendTo = me == host ? -1 : host;
-  }
-  else if (mine)
-  {
-    role.sendTo = span.compositor == me ? -1 : span.compositor;
-    role.blends = span.compositor == me;
-  }
-  if (me == host && span.coverCount == 1)
-  {
-    role.hostSource = cover[0];
-  }
-  else if (me == host && span.compositor != host)
-  {
-    role.hostSource = span.compositor;
-    role.hostSourceSendsResult = true;
-  }
-  return role;
-}
-
-void SLICStrategy::sizeMessages(const PreparedFrame& frame)
-{
-  const int me = communicator().rank();
-  const int host = frame.description.hostRank;
-  const size_t ranks = size_t(communicator().size());
-  pieceSendCapacity_.assign(ranks, 0);
-  pieceReceiveCapacity_.assign(ranks, 0);
-  resultReceiveCapacity_.assign(ranks, 0);
-  resultSendCapacity_ = 0;
-  resultBlendBytes_ = 0;
-  for (const Span& span : schedule().spans)
-  {
-    const size_t bytes = codec_.capacity(span.length());
-    const SpanRole role = roleOf(span, me, host);
-    if (role.sendTo >= 0)
-    {
-      pieceSendCapacity_[role.sendTo] += bytes;
-    }
-    if (role.blends)
-    {
-      const int32_t* cover = schedule().cover(span);
-      for (uint32_t i = 0; i < span.coverCount; ++i)
-      {
-        pieceReceiveCapacity_[cover[i]] += cover[i] == me ? 0 : bytes;
-      }
-      resultSendCapacity_ += me == host ? 0 : bytes;
-      resultBlendBytes_ += me == host ? 0 : size_t(span.length()) * frame.layout.wireBytes();
-    }
-    if (role.hostSource >= 0 && role.hostSource != host)
-    {
-      (role.hostSourceSendsResult ? resultReceiveCapacity_ : pieceReceiveCapacity_)[role.hostSource] += bytes;
-    }
-  }
-  exclusivePrefixSum(pieceSendCapacity_, pieceSendOffset_);
-  exclusivePrefixSum(pieceReceiveCapacity_, pieceReceiveOffset_);
-  exclusivePrefixSum(resultReceiveCapacity_, resultReceiveOffset_);
-  pieceSendBuffer_.resize(total(pieceSendCapacity_));
-  pieceReceiveBuffer_.resize(total(pieceReceiveCapacity_));
-  resultReceiveBuffer_.resize(total(resultReceiveCapacity_));
-  resultSendBuffer_.resize(resultSendCapacity_);
-  blendScratch_.resize(codec_.activePixels() ? resultBlendBytes_ : 0);
-  pieceReceived_.assign(ranks, 0);
-  resultReceived_.assign(ranks, 0);
+  const Communicator& comm = communicator();
+  planSLICExchange(schedule(), comm.rank(), frame.description.hostRank, comm.size(), codec_, frame.orderPosition, plan_);
+  exclusivePrefixSum(plan_.pieceSendCapacity, pieceSendOffset_);
+  exclusivePrefixSum(plan_.pieceReceiveCapacity, pieceReceiveOffset_);
+  exclusivePrefixSum(plan_.resultReceiveCapacity, resultReceiveOffset_);
+  pieceSendBuffer_.resize(total(plan_.pieceSendCapacity));
+  pieceReceiveBuffer_.resize(total(plan_.pieceReceiveCapacity));
+  resultReceiveBuffer_.resize(total(plan_.resultReceiveCapacity));
+  resultSendBuffer_.resize(plan_.resultSendCapacity);
+  blendScratch_.resize(codec_.activePixels() ? plan_.resultBlendBytes : 0);
+  pieceReceived_.assign(size_t(comm.size()), 0);
+  resultReceived_.assign(size_t(comm.size()), 0);
+  slices_.assign(plan_.sliceCount, {});
 }
 
 void SLICStrategy::postReceives()
@@ -309,16 +258,16 @@ void SLICStrategy::postReceives()
   Communicator& comm = communicator();
   for (int rank = 0; rank < comm.size(); ++rank)
   {
-    if (pieceReceiveCapacity_[rank] > 0)
+    if (plan_.pieceReceiveCapacity[rank] > 0)
     {
       comm.postCompressedReceiveUpTo(pieceReceives_, rank, tags::SLICPieces,
-        pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank], pieceReceiveCapacity_[rank], &pieceReceived_[rank],
-        compressor_);
+        pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank], plan_.pieceReceiveCapacity[rank],
+        &pieceReceived_[rank], compressor_);
     }
-    if (resultReceiveCapacity_[rank] > 0)
+    if (plan_.resultReceiveCapacity[rank] > 0)
     {
       comm.postCompressedReceiveUpTo(resultReceives_, rank, tags::SLICResults,
-        resultReceiveBuffer_.data() + resultReceiveOffset_[rank], resultReceiveCapacity_[rank],
+        resultReceiveBuffer_.data() + resultReceiveOffset_[rank], plan_.resultReceiveCapacity[rank],
         &resultReceived_[rank], compressor_);
     }
   }
@@ -331,108 +280,41 @@ void SLICStrategy::postPieces(Payload payload)
   Communicator& comm = communicator();
   for (int rank = progress_.piecesPostedTo; rank < comm.size(); ++rank)
   {
-    if (pieceSendCapacity_[rank] > 0)
+    if (plan_.pieceSendCapacity[rank] > 0)
     {
-      const size_t bytes = payload == Payload::Packed ? sendCursor_[rank] - pieceSendOffset_[rank] : 0;
+      const size_t bytes = payload == Payload::Packed ? packedBytes_[rank] : 0;
       comm.postCompressedSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank],
-        bytes, pieceSendCapacity_[rank], compressor_);
+        bytes, plan_.pieceSendCapacity[rank], compressor_);
     }
     progress_.piecesPostedTo = rank + 1;
   }
 }
 
-// Walks the spans in the same order as sizeMessages, so that every sender packs a peer's spans in
-// the order that peer reads them: no span headers travel.
-void SLICStrategy::planAndPack(
-  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
+// Each peer's spans in the order the peer's plan expects them: no span headers travel. The pixels
+// this rank contributes are audited on the way.
+void SLICStrategy::pack(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics)
 {
-  const int me = communicator().rank();
-  const int host = frame.description.hostRank;
-  const size_t ranks = size_t(communicator().size());
-  sendCursor_ = pieceSendOffset_;
-  resultCursor_ = 0;
-  pieceSlots_.resize(ranks);
-  resultSlots_.resize(ranks);
-  for (size_t rank = 0; rank < ranks; ++rank)
-  {
-    pieceSlots_[rank].clear();
-    resultSlots_[rank].clear();
-  }
-  slices_.clear();
-  pieces_.clear();
-  blendJobs_.clear();
-  assemblyJobs_.clear();
-  for (uint32_t index = 0; index < schedule().spans.size(); ++index)
+  for (const uint32_t index : plan_.ownSpans)
   {
     const Span& span = schedule().spans[index];
-    const SpanRole role = roleOf(span, me, host);
-    const PixelRange segment = rowSegment(local, span.y, span.x0, span.x1);
-    if (role.sendTo >= 0 || role.blends || role.hostSource == host)
-    {
-      auditPixels(local, frame.layout, segment, statistics.invalidInput); // this rank's pixels go into the image
-    }
-    if (role.sendTo >= 0)
-    {
-      uint8_t* out = pieceSendBuffer_.data() + sendCursor_[role.sendTo];
-      sendCursor_[role.sendTo] = size_t(codec_.pack(local, segment, out) - pieceSendBuffer_.data());
-    }
-    if (role.blends)
-    {
-      addBlendJob(index, frame, result);
-    }
-    if (role.hostSource == host)
-    {
-      assemblyJobs_.push_back({ index, LocalImage });
-    }
-    else if (role.hostSource >= 0)
-    {
-      auto& slots = role.hostSourceSendsResult ? resultSlots_ : pieceSlots_;
-      assemblyJobs_.push_back({ index, expectSlice(slots[role.hostSource], span) });
-    }
+    auditPixels(local, frame.layout, rowSegment(local, span.y, span.x0, span.x1), statistics.invalidInput);
   }
-}
-
-uint32_t SLICStrategy::expectSlice(std::vector<Slot>& slots, const Span& span)
-{
-  const uint32_t slice = uint32_t(slices_.size());
-  slices_.emplace_back();
-  slots.push_back({ slice, uint32_t(span.length()) });
-  return slice;
-}
-
-void SLICStrategy::addBlendJob(uint32_t spanIndex, const PreparedFrame& frame, const ImageView& result)
-{
-  const Span& span = schedule().spans[spanIndex];
-  const int me = communicator().rank();
-  const int32_t* cover = schedule().cover(span);
-  orderedCover_.assign(cover, cover + span.coverCount);
-  std::sort(orderedCover_.begin(), orderedCover_.end(),
-    [&](int32_t a, int32_t b) { return frame.orderPosition[a] < frame.orderPosition[b]; });
-
-  BlendJob job{ spanIndex, uint32_t(pieces_.size()), nullptr, nullptr, me != frame.description.hostRank };
-  for (int32_t rank : orderedCover_)
+  packedBytes_.assign(plan_.packs.size(), 0);
+  for (size_t peer = 0; peer < plan_.packs.size(); ++peer)
   {
-    pieces_.push_back(rank == me ? LocalImage : expectSlice(pieceSlots_[rank], span));
+    uint8_t* const begin = pieceSendBuffer_.data() + pieceSendOffset_[peer];
+    uint8_t* out = begin;
+    for (const uint32_t index : plan_.packs[peer])
+    {
+      const Span& span = schedule().spans[index];
+      out = codec_.pack(local, rowSegment(local, span.y, span.x0, span.x1), out);
+    }
+    packedBytes_[peer] = size_t(out - begin);
   }
-  const bool depth = frame.layout.hasDepth();
-  if (job.sendsResult)
-  {
-    // Dense results go out as they are; encoded ones are blended aside and encoded after.
-    uint8_t* base = codec_.activePixels() ? blendScratch_.data() : resultSendBuffer_.data();
-    job.color = base + resultCursor_;
-    job.depth = depth ? reinterpret_cast<float*>(job.color + size_t(span.length()) * frame.layout.colorBytes()) : nullptr;
-    resultCursor_ += size_t(span.length()) * frame.layout.wireBytes();
-  }
-  else
-  {
-    job.color = result.colorAt(span.x0, span.y);
-    job.depth = depth ? result.depthAt(span.x0, span.y) : nullptr;
-  }
-  blendJobs_.push_back(job);
 }
 
 // A slice that does not decode, and every later one from that peer, stays null.
-void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std::vector<uint8_t>& buffer,
+void SLICStrategy::locate(const std::vector<std::vector<SLICPlan::Slot>>& slots, const std::vector<uint8_t>& buffer,
   const std::vector<size_t>& offsets, const std::vector<size_t>& received, Statistics& statistics)
 {
   const auto skip = [](size_t, size_t, const uint8_t*, const float*) {};
@@ -440,7 +322,7 @@ void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std
   {
     const uint8_t* cursor = buffer.data() + offsets[peer];
     const uint8_t* end = cursor + received[peer];
-    for (const Slot& slot : slots[peer])
+    for (const SLICPlan::Slot& slot : slots[peer])
     {
       const uint8_t* next = cursor ? codec_.forEachRun(cursor, end, slot.pixels, skip) : nullptr;
       recordDecode(next, statistics);
@@ -450,19 +332,38 @@ void SLICStrategy::locate(const std::vector<std::vector<Slot>>& slots, const std
   }
 }
 
-void SLICStrategy::blendSpans(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics)
+// Where a blend job's result goes: the host's final image, or this rank's results for the host
+// (dense results go out as they are; encoded ones are blended aside and encoded after).
+SLICStrategy::BlendTarget SLICStrategy::targetOf(
+  const SLICPlan::BlendJob& job, const PreparedFrame& frame, const ImageView& result)
+{
+  const Span& span = schedule().spans[job.span];
+  const bool depth = frame.layout.hasDepth();
+  if (!job.sendsResult)
+  {
+    return { result.colorAt(span.x0, span.y), depth ? result.depthAt(span.x0, span.y) : nullptr };
+  }
+  uint8_t* color = (codec_.activePixels() ? blendScratch_.data() : resultSendBuffer_.data()) + job.resultOffset;
+  const size_t colorBytes = size_t(span.length()) * frame.layout.colorBytes();
+  return { color, depth ? reinterpret_cast<float*>(color + colorBytes) : nullptr };
+}
+
+// Front to back: each span's first piece is copied, the others accumulated behind it.
+void SLICStrategy::blendSpans(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const PixelLayout& layout = frame.layout;
-  for (const BlendJob& job : blendJobs_)
+  for (const SLICPlan::BlendJob& job : plan_.blendJobs)
   {
     const Span& span = schedule().spans[job.span];
     const size_t count = size_t(span.length());
+    const BlendTarget to = targetOf(job, frame, result);
     for (uint32_t i = 0; i < span.coverCount; ++i)
     {
-      const uint32_t piece = pieces_[job.firstPiece + i];
-      if (piece == LocalImage)
+      const uint32_t piece = plan_.pieces[job.firstPiece + i];
+      if (piece == SLICPlan::LocalImage)
       {
-        statistics.blendedPixels += accumulateBehind(layout, job.color, job.depth, local.colorAt(span.x0, span.y),
+        statistics.blendedPixels += accumulateBehind(layout, to.color, to.depth, local.colorAt(span.x0, span.y),
           layout.hasDepth() ? local.depthAt(span.x0, span.y) : nullptr, count, i == 0);
         continue;
       }
@@ -470,7 +371,7 @@ void SLICStrategy::blendSpans(const PreparedFrame& frame, const ConstImageView& 
       if (slice.begin)
       {
         recordDecode(accumulatePacked(
-          codec_, slice.begin, slice.end, count, job.color, job.depth, i == 0, &statistics.blendedPixels), statistics);
+          codec_, slice.begin, slice.end, count, to.color, to.depth, i == 0, &statistics.blendedPixels), statistics);
       }
     }
   }
@@ -478,25 +379,27 @@ void SLICStrategy::blendSpans(const PreparedFrame& frame, const ConstImageView& 
 
 void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
 {
-  if (resultSendCapacity_ == 0 || progress_.resultPosted)
+  if (plan_.resultSendCapacity == 0 || progress_.resultPosted)
   {
     return;
   }
-  size_t bytes = payload == Payload::Packed ? resultBlendBytes_ : 0;
+  size_t bytes = payload == Payload::Packed ? plan_.resultBlendBytes : 0;
   if (payload == Payload::Packed && codec_.activePixels())
   {
     uint8_t* out = resultSendBuffer_.data();
-    for (const BlendJob& job : blendJobs_)
+    for (const SLICPlan::BlendJob& job : plan_.blendJobs)
     {
       if (job.sendsResult)
       {
-        out = encodeActivePixels(job.color, job.depth, size_t(schedule().spans[job.span].length()), frame.layout, out);
+        const BlendTarget blended = targetOf(job, frame, ImageView{});
+        out = encodeActivePixels(
+          blended.color, blended.depth, size_t(schedule().spans[job.span].length()), frame.layout, out);
       }
     }
     bytes = size_t(out - resultSendBuffer_.data());
   }
   communicator().postCompressedSendUpTo(sends_, frame.description.hostRank, tags::SLICResults,
-    resultSendBuffer_.data(), bytes, resultSendCapacity_, compressor_);
+    resultSendBuffer_.data(), bytes, plan_.resultSendCapacity, compressor_);
   progress_.resultPosted = true;
 }
 
@@ -504,10 +407,10 @@ void SLICStrategy::assemble(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const bool depth = frame.layout.hasDepth();
-  for (const AssemblyJob& job : assemblyJobs_)
+  for (const SLICPlan::AssemblyJob& job : plan_.assemblyJobs)
   {
     const Span& span = schedule().spans[job.span];
-    if (job.source == LocalImage)
+    if (job.source == SLICPlan::LocalImage)
     {
       copySegment(local, frame.layout, span.y, span.x0, span.x1, result);
       continue;

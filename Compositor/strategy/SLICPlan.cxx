@@ -1,0 +1,138 @@
+#include "strategy/SLICPlan.h"
+
+#include <algorithm>
+
+namespace slic
+{
+namespace
+{
+// What rank me does with one span of its schedule.
+struct SpanRole
+{
+  int32_t sendTo = -1;     // sends its piece there: the compositor, or the host when k = 1
+  bool blends = false;     // composites the span
+  int32_t hostSource = -1; // host only: whose bytes fill the span in the final image
+  bool hostSourceSendsResult = false; // ... a blended result rather than its own piece
+};
+
+// Non-host ranks schedule only the spans they cover; the host schedules every span.
+SpanRole roleOf(const Schedule& schedule, const Span& span, int32_t me, int32_t host)
+{
+  SpanRole role;
+  const bool mine = me != host || schedule.covers(span, me);
+  if (mine && span.coverCount == 1)
+  {
+    role.sendTo = me == host ? -1 : host;
+  }
+  else if (mine)
+  {
+    role.sendTo = span.compositor == me ? -1 : span.compositor;
+    role.blends = span.compositor == me;
+  }
+  if (me == host && span.coverCount == 1)
+  {
+    role.hostSource = schedule.cover(span)[0];
+  }
+  else if (me == host && span.compositor != host)
+  {
+    role.hostSource = span.compositor;
+    role.hostSourceSendsResult = true;
+  }
+  return role;
+}
+
+void clearAll(std::vector<std::vector<SLICPlan::Slot>>& lists, size_t ranks)
+{
+  lists.resize(ranks);
+  for (auto& list : lists)
+  {
+    list.clear();
+  }
+}
+
+uint32_t expectSlice(SLICPlan& plan, std::vector<SLICPlan::Slot>& slots, const Span& span)
+{
+  slots.push_back({ plan.sliceCount, uint32_t(span.length()) });
+  return plan.sliceCount++;
+}
+
+// The pieces of an overlap span in visibility order: this rank's own, or a slice from each peer.
+void addBlendJob(SLICPlan& plan, const Schedule& schedule, uint32_t index, int me, int host, const RangeCodec& codec,
+  const std::vector<int>& orderPosition, std::vector<int32_t>& orderedCover)
+{
+  const Span& span = schedule.spans[index];
+  const int32_t* cover = schedule.cover(span);
+  orderedCover.assign(cover, cover + span.coverCount);
+  std::sort(orderedCover.begin(), orderedCover.end(),
+    [&](int32_t a, int32_t b) { return orderPosition[size_t(a)] < orderPosition[size_t(b)]; });
+  const size_t bytes = codec.capacity(span.length());
+  SLICPlan::BlendJob job{ index, uint32_t(plan.pieces.size()), me != host, plan.resultBlendBytes };
+  for (const int32_t rank : orderedCover)
+  {
+    plan.pieceReceiveCapacity[size_t(rank)] += rank == me ? 0 : bytes;
+    plan.pieces.push_back(rank == me ? SLICPlan::LocalImage : expectSlice(plan, plan.pieceSlots[size_t(rank)], span));
+  }
+  if (job.sendsResult)
+  {
+    plan.resultSendCapacity += bytes;
+    plan.resultBlendBytes += size_t(span.length()) * codec.layout().wireBytes();
+  }
+  plan.blendJobs.push_back(job);
+}
+} // namespace
+
+void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, const RangeCodec& codec,
+  const std::vector<int>& orderPosition, SLICPlan& plan)
+{
+  const size_t peers = size_t(ranks);
+  plan.pieceSendCapacity.assign(peers, 0);
+  plan.pieceReceiveCapacity.assign(peers, 0);
+  plan.resultReceiveCapacity.assign(peers, 0);
+  plan.resultSendCapacity = 0;
+  plan.resultBlendBytes = 0;
+  plan.packs.resize(peers);
+  for (auto& pack : plan.packs)
+  {
+    pack.clear();
+  }
+  clearAll(plan.pieceSlots, peers);
+  clearAll(plan.resultSlots, peers);
+  plan.ownSpans.clear();
+  plan.sliceCount = 0;
+  plan.pieces.clear();
+  plan.blendJobs.clear();
+  plan.assemblyJobs.clear();
+  std::vector<int32_t> orderedCover;
+  for (uint32_t index = 0; index < schedule.spans.size(); ++index)
+  {
+    const Span& span = schedule.spans[index];
+    const SpanRole role = roleOf(schedule, span, me, host);
+    if (role.sendTo >= 0 || role.blends || role.hostSource == host)
+    {
+      plan.ownSpans.push_back(index);
+    }
+    if (role.sendTo >= 0)
+    {
+      plan.pieceSendCapacity[size_t(role.sendTo)] += codec.capacity(span.length());
+      plan.packs[size_t(role.sendTo)].push_back(index);
+    }
+    if (role.blends)
+    {
+      addBlendJob(plan, schedule, index, me, host, codec, orderPosition, orderedCover);
+    }
+    if (role.hostSource == host)
+    {
+      plan.assemblyJobs.push_back({ index, SLICPlan::LocalImage });
+    }
+    else if (role.hostSource >= 0)
+    {
+      const size_t source = size_t(role.hostSource);
+      auto& slots = role.hostSourceSendsResult ? plan.resultSlots[source] : plan.pieceSlots[source];
+      (role.hostSourceSendsResult ? plan.resultReceiveCapacity : plan.pieceReceiveCapacity)[source] +=
+        codec.capacity(span.length());
+      plan.assemblyJobs.push_back({ index, expectSlice(plan, slots, span) });
+    }
+  }
+}
+
+} // namespace slic
