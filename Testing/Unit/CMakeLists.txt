@@ -3,6 +3,7 @@ set(unit_tests
   TestBlend
   TestGeometry
   TestMessageCompression
+  TestSLICPlan
   TestSchedule
   TestVisibilityOrder
 )
