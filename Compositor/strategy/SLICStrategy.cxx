@@ -109,15 +109,10 @@ void SLICStrategy::compositeFrame(
   {
     clearToBackground(result, frame.description.mode);
   }
-  comm.waitAll(pieceReceives_);
-  locate(plan_.pieceSlots, pieceReceiveBuffer_, pieceReceiveOffset_, pieceReceived_, statistics);
-  const double exchanged = comm.now();
-  statistics.seconds.exchange = exchanged - scheduled;
-
-  blendSpans(frame, local, result, statistics);
+  receivePiecesAndBlend(frame, local, result, statistics);
   postResult(frame, Payload::Packed);
   const double blended = comm.now();
-  statistics.seconds.blend = blended - exchanged;
+  statistics.seconds.exchange = blended - scheduled - statistics.seconds.blend;
 
   comm.waitAll(resultReceives_);
   if (isHost)
@@ -240,6 +235,8 @@ void SLICStrategy::planExchange(const PreparedFrame& frame)
 {
   const Communicator& comm = communicator();
   planSLICExchange(schedule(), comm.rank(), frame.description.hostRank, comm.size(), codec_, frame.orderPosition, plan_);
+  hostRank_ = frame.description.hostRank;
+  pieceMessageSender_.clear();
   exclusivePrefixSum(plan_.pieceSendCapacity, pieceSendOffset_);
   exclusivePrefixSum(plan_.pieceReceiveCapacity, pieceReceiveOffset_);
   exclusivePrefixSum(plan_.resultReceiveCapacity, resultReceiveOffset_);
@@ -260,9 +257,11 @@ void SLICStrategy::postReceives()
   {
     if (plan_.pieceReceiveCapacity[rank] > 0)
     {
-      comm.postCompressedReceiveUpTo(pieceReceives_, rank, tags::SLICPieces,
+      const int message = comm.postCompressedReceiveUpTo(pieceReceives_, rank, tags::SLICPieces,
         pieceReceiveBuffer_.data() + pieceReceiveOffset_[rank], plan_.pieceReceiveCapacity[rank],
         &pieceReceived_[rank], compressor_);
+      pieceMessageSender_.resize(size_t(message) + 1);
+      pieceMessageSender_[size_t(message)] = rank;
     }
     if (plan_.resultReceiveCapacity[rank] > 0)
     {
@@ -274,19 +273,21 @@ void SLICStrategy::postReceives()
   progress_.receivesPosted = true;
 }
 
-// From the first peer not yet posted to, so that a rank finishing after a failure posts each once.
+// The host's message first, so that the spans with no overlap travel while compositors blend. From
+// the first peer not yet posted to, so that a rank finishing after a failure posts each once.
 void SLICStrategy::postPieces(Payload payload)
 {
   Communicator& comm = communicator();
-  for (int rank = progress_.piecesPostedTo; rank < comm.size(); ++rank)
+  for (int i = progress_.piecesPostedTo; i < comm.size(); ++i)
   {
+    const int rank = (hostRank_ + i) % comm.size();
     if (plan_.pieceSendCapacity[rank] > 0)
     {
       const size_t bytes = payload == Payload::Packed ? packedBytes_[rank] : 0;
       comm.postCompressedSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank],
         bytes, plan_.pieceSendCapacity[rank], compressor_);
     }
-    progress_.piecesPostedTo = rank + 1;
+    progress_.piecesPostedTo = i + 1;
   }
 }
 
@@ -313,21 +314,78 @@ void SLICStrategy::pack(const PreparedFrame& frame, const ConstImageView& local,
   }
 }
 
-// A slice that does not decode, and every later one from that peer, stays null.
 void SLICStrategy::locate(const std::vector<std::vector<SLICPlan::Slot>>& slots, const std::vector<uint8_t>& buffer,
   const std::vector<size_t>& offsets, const std::vector<size_t>& received, Statistics& statistics)
 {
-  const auto skip = [](size_t, size_t, const uint8_t*, const float*) {};
   for (size_t peer = 0; peer < slots.size(); ++peer)
   {
-    const uint8_t* cursor = buffer.data() + offsets[peer];
-    const uint8_t* end = cursor + received[peer];
-    for (const SLICPlan::Slot& slot : slots[peer])
+    locatePeer(slots[peer], buffer.data() + offsets[peer], received[peer], statistics);
+  }
+}
+
+// A slice that does not decode, and every later one from that peer, stays null.
+void SLICStrategy::locatePeer(
+  const std::vector<SLICPlan::Slot>& slots, const uint8_t* message, size_t bytes, Statistics& statistics)
+{
+  const auto skip = [](size_t, size_t, const uint8_t*, const float*) {};
+  const uint8_t* cursor = message;
+  const uint8_t* end = message + bytes;
+  for (const SLICPlan::Slot& slot : slots)
+  {
+    const uint8_t* next = cursor ? codec_.forEachRun(cursor, end, slot.pixels, skip) : nullptr;
+    recordDecode(next, statistics);
+    slices_[slot.slice] = { next ? cursor : nullptr, next };
+    cursor = next;
+  }
+}
+
+// Blend on arrival: each overlap span as soon as its last piece is in, while the others travel.
+// Each span still blends its pieces in visibility order, so the bits do not depend on arrival.
+void SLICStrategy::receivePiecesAndBlend(
+  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
+{
+  Communicator& comm = communicator();
+  const size_t ranks = size_t(comm.size());
+  sliceSender_.resize(plan_.sliceCount);
+  for (size_t peer = 0; peer < ranks; ++peer)
+  {
+    for (const SLICPlan::Slot& slot : plan_.pieceSlots[peer])
     {
-      const uint8_t* next = cursor ? codec_.forEachRun(cursor, end, slot.pixels, skip) : nullptr;
-      recordDecode(next, statistics);
-      slices_[slot.slice] = { next ? cursor : nullptr, next };
-      cursor = next;
+      sliceSender_[slot.slice] = int32_t(peer);
+    }
+  }
+  jobsWaitingOn_.resize(ranks);
+  for (auto& jobs : jobsWaitingOn_)
+  {
+    jobs.clear();
+  }
+  piecesMissing_.assign(plan_.blendJobs.size(), 0);
+  for (uint32_t j = 0; j < plan_.blendJobs.size(); ++j)
+  {
+    const SLICPlan::BlendJob& job = plan_.blendJobs[j];
+    for (uint32_t i = 0; i < schedule().spans[job.span].coverCount; ++i)
+    {
+      const uint32_t piece = plan_.pieces[job.firstPiece + i];
+      if (piece != SLICPlan::LocalImage)
+      {
+        ++piecesMissing_[j];
+        jobsWaitingOn_[size_t(sliceSender_[piece])].push_back(j);
+      }
+    }
+  }
+  for (int message; (message = comm.waitAnyMessage(pieceReceives_)) >= 0;)
+  {
+    const int peer = pieceMessageSender_[size_t(message)];
+    locatePeer(plan_.pieceSlots[size_t(peer)], pieceReceiveBuffer_.data() + pieceReceiveOffset_[size_t(peer)],
+      pieceReceived_[size_t(peer)], statistics);
+    for (const uint32_t j : jobsWaitingOn_[size_t(peer)])
+    {
+      if (--piecesMissing_[j] == 0)
+      {
+        const double start = comm.now();
+        blend(plan_.blendJobs[j], frame, local, result, statistics);
+        statistics.seconds.blend += comm.now() - start;
+      }
     }
   }
 }
@@ -348,31 +406,28 @@ SLICStrategy::BlendTarget SLICStrategy::targetOf(
   return { color, depth ? reinterpret_cast<float*>(color + colorBytes) : nullptr };
 }
 
-// Front to back: each span's first piece is copied, the others accumulated behind it.
-void SLICStrategy::blendSpans(
-  const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
+// Front to back: the span's first piece is copied, the others accumulated behind it.
+void SLICStrategy::blend(const SLICPlan::BlendJob& job, const PreparedFrame& frame, const ConstImageView& local,
+  const ImageView& result, Statistics& statistics)
 {
   const PixelLayout& layout = frame.layout;
-  for (const SLICPlan::BlendJob& job : plan_.blendJobs)
+  const Span& span = schedule().spans[job.span];
+  const size_t count = size_t(span.length());
+  const BlendTarget to = targetOf(job, frame, result);
+  for (uint32_t i = 0; i < span.coverCount; ++i)
   {
-    const Span& span = schedule().spans[job.span];
-    const size_t count = size_t(span.length());
-    const BlendTarget to = targetOf(job, frame, result);
-    for (uint32_t i = 0; i < span.coverCount; ++i)
+    const uint32_t piece = plan_.pieces[job.firstPiece + i];
+    if (piece == SLICPlan::LocalImage)
     {
-      const uint32_t piece = plan_.pieces[job.firstPiece + i];
-      if (piece == SLICPlan::LocalImage)
-      {
-        statistics.blendedPixels += accumulateBehind(layout, to.color, to.depth, local.colorAt(span.x0, span.y),
-          layout.hasDepth() ? local.depthAt(span.x0, span.y) : nullptr, count, i == 0);
-        continue;
-      }
-      const WireSlice& slice = slices_[piece];
-      if (slice.begin)
-      {
-        recordDecode(accumulatePacked(
-          codec_, slice.begin, slice.end, count, to.color, to.depth, i == 0, &statistics.blendedPixels), statistics);
-      }
+      statistics.blendedPixels += accumulateBehind(layout, to.color, to.depth, local.colorAt(span.x0, span.y),
+        layout.hasDepth() ? local.depthAt(span.x0, span.y) : nullptr, count, i == 0);
+      continue;
+    }
+    const WireSlice& slice = slices_[piece];
+    if (slice.begin)
+    {
+      recordDecode(accumulatePacked(
+        codec_, slice.begin, slice.end, count, to.color, to.depth, i == 0, &statistics.blendedPixels), statistics);
     }
   }
 }

@@ -74,9 +74,12 @@ private:
   void postPieces(Payload payload);
   void locate(const std::vector<std::vector<SLICPlan::Slot>>& slots, const std::vector<uint8_t>& buffer,
     const std::vector<size_t>& offsets, const std::vector<size_t>& received, Statistics& statistics);
+  void locatePeer(const std::vector<SLICPlan::Slot>& slots, const uint8_t* message, size_t bytes, Statistics& statistics);
+  void receivePiecesAndBlend(
+    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics);
   BlendTarget targetOf(const SLICPlan::BlendJob& job, const PreparedFrame& frame, const ImageView& result);
-  void blendSpans(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result,
-    Statistics& statistics);
+  void blend(const SLICPlan::BlendJob& job, const PreparedFrame& frame, const ConstImageView& local,
+    const ImageView& result, Statistics& statistics);
   void postResult(const PreparedFrame& frame, Payload payload);
   void assemble(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics);
 
@@ -88,6 +91,13 @@ private:
   MessageCompressor compressor_; // this frame's codec for every message
 
   SLICPlan plan_;
+  int hostRank_ = 0;
+
+  // Blend on arrival: who sent each piece message and each slice, and what each blend still lacks.
+  std::vector<int> pieceMessageSender_; // by message index in pieceReceives_
+  std::vector<int32_t> sliceSender_;
+  std::vector<std::vector<uint32_t>> jobsWaitingOn_; // per peer
+  std::vector<uint32_t> piecesMissing_;              // per blend job
 
   // Per peer: offsets into the matching buffer, and the bytes packed or that travelled.
   std::vector<size_t> pieceSendOffset_, packedBytes_;

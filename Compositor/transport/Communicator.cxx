@@ -52,6 +52,17 @@ void Communicator::postReceive(RequestSet& set, int source, int tag, void* data,
   traffic_.bytesReceived += bytes;
 }
 
+int Communicator::startMessage(RequestSet& set, size_t chunks)
+{
+  if (chunks == 0)
+  {
+    return -1;
+  }
+  set.chunksLeft_.push_back(uint32_t(chunks));
+  set.compressedOf_.push_back(-1);
+  return int(set.chunksLeft_.size() - 1);
+}
+
 // Chunk i of a message carries bytes [i * ChunkBytes, (i + 1) * ChunkBytes) of it, possibly none
 // when the message is shorter than its capacity.
 void Communicator::postSendUpTo(
@@ -62,12 +73,15 @@ void Communicator::postSendUpTo(
     throw std::runtime_error("SLIC: a send could not be posted (injected test fault)");
   }
   const char* base = static_cast<const char*>(data);
+  const int message = startMessage(set, chunkCount(capacity));
   for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
   {
     const size_t start = std::min(bytes, chunk * ChunkBytes);
     const size_t length = std::min(ChunkBytes, bytes - start);
     set.requests_.emplace_back();
     set.receivedBytes_.push_back(nullptr);
+    set.messageOf_.push_back(uint32_t(message));
+    set.completed_.push_back(0);
     check(MPI_Isend(base + start, static_cast<int>(length), MPI_BYTE, destination, tag, comm_,
             &set.requests_.back()),
       "MPI_Isend");
@@ -104,38 +118,43 @@ void Communicator::postCompressedSendUpTo(RequestSet& set, int destination, int 
   traffic_.payloadBytesSent = traffic_.payloadBytesSent - length + bytes; // it counted the message
 }
 
-void Communicator::postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity,
+int Communicator::postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity,
   size_t* received, MessageCompressor& compressor)
 {
   if (!compressor.compresses() || capacity == 0)
   {
-    postReceiveUpTo(set, source, tag, data, capacity, received);
-    return;
+    return postReceiveUpTo(set, source, tag, data, capacity, received);
   }
   const size_t wire = compressor.capacity(capacity);
   uint8_t* staging = set.stage(wire);
   set.compressedReceives_.push_back({ &compressor, staging, 0, static_cast<uint8_t*>(data), capacity, received });
   *received = 0;
-  postReceiveUpTo(set, source, tag, staging, wire, &set.compressedReceives_.back().arrived);
+  const int message = postReceiveUpTo(set, source, tag, staging, wire, &set.compressedReceives_.back().arrived);
+  set.compressedOf_[size_t(message)] = int32_t(set.compressedReceives_.size() - 1);
+  return message;
 }
 
-void Communicator::postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received)
+int Communicator::postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received)
 {
   char* cursor = static_cast<char*>(data);
   if (received)
   {
     *received = 0;
   }
+  const int message = startMessage(set, chunkCount(capacity));
   for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
   {
     const size_t length = std::min(ChunkBytes, capacity - chunk * ChunkBytes);
     set.requests_.emplace_back();
     set.receivedBytes_.push_back(received);
+    set.messageOf_.push_back(uint32_t(message));
+    set.completed_.push_back(0);
     check(MPI_Irecv(cursor, static_cast<int>(length), MPI_BYTE, source, tag, comm_, &set.requests_.back()),
       "MPI_Irecv");
     cursor += length;
     ++traffic_.messagesReceived;
   }
+  return message;
 }
 
 void Communicator::waitAll(RequestSet& set)
@@ -146,40 +165,78 @@ void Communicator::waitAll(RequestSet& set)
     check(MPI_Waitall(static_cast<int>(set.requests_.size()), set.requests_.data(), set.statuses_.data()),
       "MPI_Waitall");
   }
-  for (size_t i = 0; i < set.receivedBytes_.size(); ++i)
+  for (size_t i = 0; i < set.requests_.size(); ++i)
   {
-    if (set.receivedBytes_[i])
+    if (!set.completed_[i])
     {
-      int count = 0;
-      MPI_Get_count(&set.statuses_[i], MPI_BYTE, &count);
-      if (truncateNextBoundedReceive_ && count > 0)
-      {
-        truncateNextBoundedReceive_ = false;
-        count /= 2;
-      }
-      *set.receivedBytes_[i] += size_t(count);
-      traffic_.bytesReceived += size_t(count);
+      completeRequest(set, i, set.statuses_[i]);
     }
   }
-  set.requests_.clear();
-  set.receivedBytes_.clear();
-  decompressReceived(set);
+  clear(set);
 }
 
-void Communicator::decompressReceived(RequestSet& set)
+int Communicator::waitAnyMessage(RequestSet& set)
 {
-  const double start = now();
-  for (RequestSet::CompressedReceive& message : set.compressedReceives_)
+  while (!set.requests_.empty())
   {
-    size_t payload = 0;
-    const bool decoded = message.compressor->decompress(
-      message.staging, message.arrived, message.payload, message.payloadCapacity, &payload);
-    *message.received = decoded ? payload : 0;
+    int index = MPI_UNDEFINED;
+    MPI_Status status;
+    check(MPI_Waitany(static_cast<int>(set.requests_.size()), set.requests_.data(), &index, &status), "MPI_Waitany");
+    if (index == MPI_UNDEFINED)
+    {
+      break;
+    }
+    set.completed_[size_t(index)] = 1;
+    if (completeRequest(set, size_t(index), status))
+    {
+      return int(set.messageOf_[size_t(index)]);
+    }
   }
-  if (!set.compressedReceives_.empty())
+  clear(set);
+  return -1;
+}
+
+// Counts what a request brought and, once its message is whole, decompresses it. True then.
+bool Communicator::completeRequest(RequestSet& set, size_t request, const MPI_Status& status)
+{
+  if (set.receivedBytes_[request])
   {
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    if (truncateNextBoundedReceive_ && count > 0)
+    {
+      truncateNextBoundedReceive_ = false;
+      count /= 2;
+    }
+    *set.receivedBytes_[request] += size_t(count);
+    traffic_.bytesReceived += size_t(count);
+  }
+  const uint32_t message = set.messageOf_[request];
+  if (--set.chunksLeft_[message] > 0)
+  {
+    return false;
+  }
+  if (set.compressedOf_[message] >= 0)
+  {
+    const double start = now();
+    RequestSet::CompressedReceive& compressed = set.compressedReceives_[size_t(set.compressedOf_[message])];
+    size_t payload = 0;
+    const bool decoded = compressed.compressor->decompress(
+      compressed.staging, compressed.arrived, compressed.payload, compressed.payloadCapacity, &payload);
+    *compressed.received = decoded ? payload : 0;
     traffic_.codecSeconds += now() - start;
   }
+  return true;
+}
+
+void Communicator::clear(RequestSet& set)
+{
+  set.requests_.clear();
+  set.receivedBytes_.clear();
+  set.messageOf_.clear();
+  set.completed_.clear();
+  set.chunksLeft_.clear();
+  set.compressedOf_.clear();
   set.compressedReceives_.clear();
   set.stagingUsed_ = 0;
 }

@@ -47,6 +47,10 @@ private:
 
   std::vector<MPI_Request> requests_;
   std::vector<size_t*> receivedBytes_; // per request: where a bounded receive adds its length
+  std::vector<uint32_t> messageOf_;    // per request: its message, in posting order
+  std::vector<uint8_t> completed_;     // per request: already handed over by waitAnyMessage
+  std::vector<uint32_t> chunksLeft_;   // per message
+  std::vector<int32_t> compressedOf_;  // per message: its entry in compressedReceives_, or -1
   std::vector<MPI_Status> statuses_;
   std::deque<CompressedReceive> compressedReceives_; // a deque: requests point into it
   std::vector<std::vector<uint8_t>> staging_;         // compressed messages, kept across frames
@@ -73,16 +77,23 @@ public:
   // A message whose length the receiver knows only a bound of (active-pixel encoded pieces). Both
   // sides pass the same capacity, which fixes how many chunks travel; after waitAll, *received
   // holds the length that arrived. bytes must not exceed capacity.
+  // The receives return the message's index in its set (in posting order, sends included), or -1
+  // when nothing was posted (zero capacity).
   void postSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity);
-  void postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received);
+  int postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received);
   // The same, compressed on the wire by compressor (both sides use the same codec; one that is off
   // passes through; a capacity of zero sends nothing, as uncompressed). A received message that
   // does not decompress is handed over as zero bytes, which no packed span reads as.
   void postCompressedSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes,
     size_t capacity, MessageCompressor& compressor);
-  void postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received,
+  int postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received,
     MessageCompressor& compressor);
   void waitAll(RequestSet& set);
+  // Completes the set one message at a time, in the order they arrive: returns the index of a
+  // message that has now arrived whole (its length and payload in place, as after waitAll), or -1
+  // once every message has, and the set is then empty. Lets a receiver work on what has arrived
+  // while the rest travels.
+  int waitAnyMessage(RequestSet& set);
 
   void barrier();
   void allReduceMax(uint64_t* values, int count);
@@ -109,7 +120,9 @@ public:
   static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
 
 private:
-  void decompressReceived(RequestSet& set);
+  int startMessage(RequestSet& set, size_t chunks);
+  bool completeRequest(RequestSet& set, size_t request, const MPI_Status& status);
+  void clear(RequestSet& set);
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0;
