@@ -51,7 +51,7 @@ const char* usage()
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
          "                  [--footprint-check [on|off|both]] [--reuse-schedule]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
-         "                  [--csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
+         "                  [--csv PATH] [--frame-csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
          "                           [--data DIR] [--csv PATH]\n";
 }
@@ -168,6 +168,10 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     else if (flag == "--csv")
     {
       options.csvPath = value;
+    }
+    else if (flag == "--frame-csv")
+    {
+      options.frameCsvPath = value;
     }
     else if (flag == "--png-dir")
     {

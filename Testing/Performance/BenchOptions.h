@@ -30,6 +30,7 @@ struct BenchOptions
   std::string scene = "boxes"; // or ct, mri: real volumes rendered with VTK (Data/README.md)
   std::string dataDirectory;   // of ct.vti and mri.vti; default the build's Data
   std::string csvPath;
+  std::string frameCsvPath; // one row per frame, each checked against the reference
   std::string pngDirectory;
   std::string imageCache; // directory of pre-rendered views (ImageCache.h); empty: render each run
   bool prerender = false; // only fill imageCache, composite nothing

@@ -35,7 +35,7 @@ target_link_libraries(slic-soak PRIVATE slic_testing)
 add_test(NAME mpi.slic-bench.smoke
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
           --algorithm slic,reference --rle both --size 64x48 --views 2 --frames 2 --format rgba32f
-          --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv)
+          --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv --frame-csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke-frames.csv)
 set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
 add_test(NAME unit.slic-schedule-bench.smoke

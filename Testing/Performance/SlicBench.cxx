@@ -15,7 +15,9 @@
 #endif
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -46,21 +48,33 @@ double median(std::vector<double> values)
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// Seconds since the epoch on this machine's clock, which the fault runs' logs share (netemu --flap).
+double wallClock()
+{
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// Frame 0 is the warm-up (buffers reach their size); it is not in the median. afterFrame sees
+// every frame, the warm-up included, with its time and the earliest rank's start on the wall
+// clock: ranks leave the barrier at different times, and the slowest may have started first.
 Measurement measure(Strategy& strategy, const FrameDescription& frame, const Image& local, Image& result,
-  int frames)
+  int frames, const std::function<void(int, double, double)>& afterFrame)
 {
   Communicator& comm = strategy.communicator();
   std::vector<double> times, scheduleTimes;
-  strategy.composite(frame, local.view(), result.view()); // warm-up: buffers reach their size
-  for (int f = 0; f < frames; ++f)
+  for (int f = 0; f <= frames; ++f)
   {
     comm.barrier();
-    const double start = comm.now();
+    const double wallStart = wallClock(), start = comm.now();
     const Statistics& statistics = strategy.composite(frame, local.view(), result.view());
-    double elapsed[2] = { comm.now() - start, statistics.seconds.schedule };
-    comm.allReduceMax(elapsed, 2);
-    times.push_back(elapsed[0]);
-    scheduleTimes.push_back(elapsed[1]);
+    double elapsed[3] = { comm.now() - start, statistics.seconds.schedule, -wallStart };
+    comm.allReduceMax(elapsed, 3);
+    afterFrame(f, -elapsed[2], elapsed[0]);
+    if (f > 0)
+    {
+      times.push_back(elapsed[0]);
+      scheduleTimes.push_back(elapsed[1]);
+    }
   }
   Measurement m;
   m.seconds = median(times);
@@ -78,6 +92,8 @@ const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,vie
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
                         "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check\n";
+// --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest.
+const char* FrameCsvHeader = "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum\n";
 
 void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, const FrameDescription& frame,
   PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
@@ -197,6 +213,25 @@ FrameDescription frameOf(const BenchOptions& options)
   return frame;
 }
 
+// Opens path for writing on the host with its header (nothing when path is empty). Every rank
+// returns false when the host could not.
+bool openOnHost(Communicator& comm, const std::string& path, const char* header, std::FILE*& file)
+{
+  file = nullptr;
+  const bool wanted = comm.rank() == Host && !path.empty();
+  if (wanted && (file = std::fopen(path.c_str(), "w")))
+  {
+    std::fputs(header, file);
+  }
+  else if (wanted)
+  {
+    std::fprintf(stderr, "slic-bench: error: cannot write %s\n", path.c_str());
+  }
+  uint64_t failed = wanted && !file;
+  comm.allReduceMax(&failed, 1);
+  return !failed;
+}
+
 // --prerender: fills the image cache and composites nothing. Rendering a volume takes seconds per
 // view, so the host reports each view as it is done.
 int prerender(Communicator& comm, const BenchOptions& options)
@@ -256,23 +291,11 @@ int run(Communicator& comm, const BenchOptions& options)
     }
   }
   std::FILE* csv = nullptr;
-  if (isHost && !options.csvPath.empty())
-  {
-    csv = std::fopen(options.csvPath.c_str(), "w");
-    if (!csv)
-    {
-      std::fprintf(stderr, "slic-bench: error: cannot write %s\n", options.csvPath.c_str());
-    }
-  }
-  uint64_t csvFailed = isHost && !options.csvPath.empty() && !csv;
-  comm.allReduceMax(&csvFailed, 1);
-  if (csvFailed)
+  std::FILE* frameCsv = nullptr;
+  if (!openOnHost(comm, options.csvPath, CsvHeader, csv) ||
+    !openOnHost(comm, options.frameCsvPath, FrameCsvHeader, frameCsv))
   {
     return 2;
-  }
-  if (csv)
-  {
-    std::fputs(CsvHeader, csv);
   }
 
   auto reference = createStrategy("reference", comm);
@@ -307,7 +330,16 @@ int run(Communicator& comm, const BenchOptions& options)
     for (size_t a = 0; a < strategies.size(); ++a)
     {
       const std::string name = configs[a].label();
-      Measurement m = measure(*strategies[a], frame, local, result, options.frames);
+      const auto checkFrame = [&](int f, double wallStart, double seconds)
+      {
+        if (frameCsv)
+        {
+          std::fprintf(frameCsv, "%s,%d,%d,%.6f,%.6e,%.6g,%016llx\n", name.c_str(), view, f, wallStart, seconds,
+            maxAbsDifference(result.view(), expected.view()), (unsigned long long)imageChecksum(result.view()));
+          std::fflush(frameCsv);
+        }
+      };
+      Measurement m = measure(*strategies[a], frame, local, result, options.frames, checkFrame);
       if (!isHost)
       {
         continue;
@@ -344,9 +376,12 @@ int run(Communicator& comm, const BenchOptions& options)
 #endif
     }
   }
-  if (csv)
+  for (std::FILE* file : { csv, frameCsv })
   {
-    std::fclose(csv);
+    if (file)
+    {
+      std::fclose(file);
+    }
   }
   if (isHost)
   {
