@@ -50,16 +50,10 @@ add_test(NAME python.install
   COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${prefix}' > /dev/null && PYTHONPATH='${prefix}/lib/python3/dist-packages' ${python} -c \"import slic; assert slic.__file__.startswith('${prefix}'), slic.__file__; print('installed', slic.vtkRadixKCompositer().GetAlgorithm())\"")
 set_tests_properties(python.install PROPERTIES LABELS python PASS_REGULAR_EXPRESSION "installed radix-k")
 
-foreach(algorithm slic direct-send binary-swap radix-k)
-  set(image ${CMAKE_BINARY_DIR}/Testing/parallel_volume-${algorithm}.png)
-  add_test(NAME python.parallel_volume.${algorithm}
-    COMMAND sh -c "rm -f '${image}' && '${MPIEXEC_EXECUTABLE}' -n 4 --oversubscribe ${python} '${example}' --algorithm ${algorithm} --size 256x256 --data '${CMAKE_BINARY_DIR}/Data' --output '${image}' && ${python} '${CMAKE_CURRENT_SOURCE_DIR}/image_difference.py' '${image}' '${baselines}/ct-np4-view0.png'")
-  set_tests_properties(python.parallel_volume.${algorithm} PROPERTIES LABELS python TIMEOUT 600 PROCESSORS 2
-    ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:")
-endforeach()
-# Compression is lossless: the same baseline, through the compositers' Compression option.
-foreach(variant "slic+rle+lz4;slic;--rle --compression lz4" "direct-send+zstd;direct-send;--compression zstd"
-                "slic+auto;slic;--compression auto --frames 4")
+# Every compositer against one baseline; compression is lossless, so the same baseline with it.
+foreach(variant "slic;slic;--frames 1" "direct-send;direct-send;--frames 1" "binary-swap;binary-swap;--frames 1"
+                "radix-k;radix-k;--frames 1" "slic+rle+lz4;slic;--rle --compression lz4"
+                "direct-send+zstd;direct-send;--compression zstd" "slic+auto;slic;--compression auto --frames 4")
   list(GET variant 0 name)
   list(GET variant 1 algorithm)
   list(GET variant 2 flags)
