@@ -33,6 +33,15 @@ foreach(ranks 3 4)
     ENVIRONMENT "${python_path}" DEPENDS python.import)
 endforeach()
 
+# The parallel render window example (vtkSynchronizedRenderWindows, vtkCompositedSynchronizedRenderers
+# and SLIC in ordered mode) driven by interactor events on rank 0, against the serial render.
+add_test(NAME render.ParallelRenderWindow.np3
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe ${python}
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_parallel_render_window.py --data ${CMAKE_BINARY_DIR}/Data
+          --out ${CMAKE_BINARY_DIR}/Testing/parallel_render_window-np3)
+set_tests_properties(render.ParallelRenderWindow.np3 PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
+  ENVIRONMENT "${python_path}" DEPENDS python.import)
+
 foreach(ranks 1 2 3 4)
   add_test(NAME python.CompositerErrors.np${ranks}
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
