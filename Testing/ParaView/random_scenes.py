@@ -12,9 +12,6 @@ import math
 import random
 
 from paraview import simple
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkCamera
 
 import pv_scene
@@ -223,28 +220,9 @@ def statistics_problems(view):
 
 # -- images ---------------------------------------------------------------------------------------
 
-def read_png(path):
-    """((width, height, 1), pixels as an N x 3 int array, bottom row first)."""
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
-    return image.GetDimensions(), pixels.reshape(pixels.shape[0], -1)[:, :3].astype(int)
-
-
-def write_difference(a_path, b_path, path, gain=8):
-    """|a - b| x gain as a PNG, to see where two images differ."""
-    (dims, a), (_, b) = read_png(a_path), read_png(b_path)
-    image = vtkImageData()
-    image.SetDimensions(dims)
-    diff = (abs(a - b) * gain).clip(0, 255).astype("uint8")
-    image.GetPointData().SetScalars(numpy_to_vtk(diff, deep=True))
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(image)
-    writer.Write()
-    return path
+# The PNG helpers live in Testing/Render/image_difference.py (which pv_scene puts on the path).
+read_png = pv_scene.image_difference.read_png
+write_difference = pv_scene.image_difference.write_difference
 
 
 # -- scenes: each shows its pipeline in one view and returns the bounds its cameras use ------------

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Thresholded image difference, and a command that compares two PNGs.
+"""Thresholded image difference, a difference image, and a command that compares two PNGs.
 
     image_difference.py RESULT.png BASELINE.png [--mean M] [--beyond F]
 
@@ -9,19 +9,40 @@ fraction F of pixels differ by more than 16 levels.
 import argparse
 import sys
 
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 
 
-def load_png(path):
+def read_png(path):
+    """((width, height, 1), pixels as an N x 3 int array, bottom row first)."""
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
-    scalars = reader.GetOutput().GetPointData().GetScalars()
+    image = reader.GetOutput()
+    scalars = image.GetPointData().GetScalars()
     if scalars is None:
         raise OSError(f"cannot read {path}")
     pixels = vtk_to_numpy(scalars)
-    return pixels.reshape(pixels.shape[0], -1)[:, :3].astype(int)
+    return image.GetDimensions(), pixels.reshape(pixels.shape[0], -1)[:, :3].astype(int)
+
+
+def load_png(path):
+    return read_png(path)[1]
+
+
+def write_difference(a_path, b_path, path, gain=8):
+    """|a - b| x gain as a PNG, to see where two images differ."""
+    (dims, a), (_, b) = read_png(a_path), read_png(b_path)
+    image = vtkImageData()
+    image.SetDimensions(dims)
+    diff = (abs(a - b) * gain).clip(0, 255).astype("uint8")
+    image.GetPointData().SetScalars(numpy_to_vtk(diff, deep=True))
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()
+    return path
 
 
 def difference(a, b):
