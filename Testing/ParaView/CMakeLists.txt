@@ -63,3 +63,12 @@ add_test(NAME paraview.server_rank_killed
           --plugin ${plugin} --data ${ct} --limit 30)
 set_tests_properties(paraview.server_rank_killed PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   PASS_REGULAR_EXPRESSION "server rank killed: all checks passed" RUN_SERIAL ON)
+
+# In situ through ParaView Catalyst (5.11's legacy API, paraview.catalyst.bridge): the example
+# simulation (Documentation/Examples/catalyst_simulation.py) on 3 ranks, run twice, its pipeline
+# rendering with SLICRenderView and with RenderView; every output step's images must agree.
+add_test(NAME paraview.catalyst.np3
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_catalyst.py --ranks 3
+          --mpiexec ${MPIEXEC_EXECUTABLE} --python /usr/bin/python3 --plugin ${plugin} --out ${out}/catalyst-np3)
+set_tests_properties(paraview.catalyst.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "catalyst: all checks passed" RUN_SERIAL ON)
