@@ -7,23 +7,28 @@ vtk_module_scan(
   REQUEST_MODULES SLIC::Compositing
   PROVIDES_MODULES slic_modules
   ENABLE_TESTS OFF)
+# Exported as SLIC::Compositing: SLICCompositing-targets.cmake and -vtk-module-properties.cmake
+# beside SLICConfig.cmake, which includes them for the component Compositing.
 vtk_module_build(
   MODULES ${slic_modules}
   PACKAGE SLICCompositing
-  LIBRARY_DESTINATION lib
-  HEADERS_DESTINATION include/slic
+  INSTALL_EXPORT SLICCompositing
+  CMAKE_DESTINATION ${SLIC_CMAKE_DESTINATION}
+  LIBRARY_DESTINATION ${SLIC_LIBRARY_DESTINATION}
+  HEADERS_DESTINATION ${SLIC_INCLUDE_DESTINATION}/slic
   VERSION ${PROJECT_VERSION})
 
-# Python: <prefix>/lib/python3/dist-packages/slic, which Debian's python3 puts on sys.path for
-# the prefixes /usr and /usr/local; in the build tree, build/lib/python3/dist-packages.
-set(SLIC_PYTHON_DESTINATION lib/python3/dist-packages)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../../..")
+# Python: <prefix>/${SLIC_PYTHON_DESTINATION}/slic, by default lib/python3/dist-packages, which
+# Debian's python3 puts on sys.path for the prefixes /usr and /usr/local; in the build tree,
+# build/${SLIC_PYTHON_DESTINATION}. The extension modules find libSLICCompositing in lib.
+file(RELATIVE_PATH python_to_lib /prefix/${SLIC_PYTHON_DESTINATION}/slic /prefix/${SLIC_LIBRARY_DESTINATION})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${python_to_lib}")
 vtk_module_wrap_python(
   MODULES ${slic_modules}
   TARGET SLIC::Python
   PYTHON_PACKAGE slic
   MODULE_DESTINATION ${SLIC_PYTHON_DESTINATION}
-  LIBRARY_DESTINATION lib
+  LIBRARY_DESTINATION ${SLIC_LIBRARY_DESTINATION}
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
 set(init ${CMAKE_BINARY_DIR}/${SLIC_PYTHON_DESTINATION}/slic/__init__.py)
@@ -40,6 +45,9 @@ add_custom_target(slic-data ALL DEPENDS ${data_stamps})
 
 # The ParaView plugin SLIC (SLICRenderView), into build/lib/paraview-5.11/plugins/SLIC/SLIC.so,
 # and <prefix>/lib/paraview-5.11/plugins/SLIC/ when installed (Documentation/ParaView.md).
+# Exported (component ParaViewPlugin) as the module SLIC::RenderView (SLIC-*.cmake) and
+# SLIC::paraview_plugins (SLICParaViewPlugins-*.cmake), whose INTERFACE_paraview_plugin_plugins_file
+# names slic.plugins.xml, for paraview_plugin_write_conf.
 paraview_plugin_scan(
   PLUGIN_FILES ${CMAKE_CURRENT_SOURCE_DIR}/ParaView/paraview.plugin
   PROVIDES_PLUGINS slic_plugins
@@ -47,8 +55,11 @@ paraview_plugin_scan(
   HIDE_PLUGINS_FROM_CACHE ON)
 paraview_plugin_build(
   PLUGINS ${slic_plugins}
-  RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
-  LIBRARY_DESTINATION lib
+  TARGET SLIC::paraview_plugins
+  INSTALL_EXPORT SLICParaViewPlugins
+  CMAKE_DESTINATION ${SLIC_CMAKE_DESTINATION}
+  HEADERS_DESTINATION ${SLIC_INCLUDE_DESTINATION}/slic
+  RUNTIME_DESTINATION ${SLIC_RUNTIME_DESTINATION}
+  LIBRARY_DESTINATION ${SLIC_LIBRARY_DESTINATION}
   LIBRARY_SUBDIRECTORY paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins
-  PLUGINS_FILE_NAME slic.plugins.xml
-  INSTALL_HEADERS OFF)
+  PLUGINS_FILE_NAME slic.plugins.xml)

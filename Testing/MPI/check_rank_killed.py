@@ -16,6 +16,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Common"))
+from mpiexec_flags import mpiexec_preflags  # noqa: E402
+
 
 def session_processes(session, name):
     """Pids of the processes called name in the session."""
@@ -41,7 +44,8 @@ def main():
     parser.add_argument("--ranks", type=int, default=4)
     parser.add_argument("--limit", type=float, default=20.0)
     args = parser.parse_args()
-    command = [args.mpiexec, "-n", str(args.ranks), "--oversubscribe", args.soak, "--frames", "10000", "--size", "256"]
+    command = [args.mpiexec, "-n", str(args.ranks), *mpiexec_preflags(args.mpiexec), args.soak,
+               "--frames", "10000", "--size", "256"]
     job = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
         if not wait_for_line(job, "frame 1000/", 300):

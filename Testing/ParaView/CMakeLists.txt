@@ -1,5 +1,6 @@
 # The ParaView plugin (label paraview): SLICRenderView in pvbatch against RenderView (IceT) and
-# baselines, and in client-server mode through pvserver, under the X server ./slic test starts.
+# baselines, and in client-server mode through pvserver, under the X server ./slic test starts;
+# without one, those that render skip (SLIC_NEEDS_DISPLAY).
 # Each takes both test slots (PROCESSORS 2) and runs alone. A ParaView rank aborts when the X
 # server refuses its connection ("bad X server connection"), so ./slic test starts Xvfb with
 # -noreset: without it the server resets, dropping new connections, whenever its last client leaves.
@@ -10,23 +11,26 @@ set(plugin ${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView
 set(ct ${CMAKE_BINARY_DIR}/Data/ct.vti)
 set(baselines ${PROJECT_SOURCE_DIR}/Data/Baseline)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(needs_display ${SLIC_NEEDS_DISPLAY})
+set(skip SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
+set(preflags_environment ENVIRONMENT "${SLIC_MPIEXEC_PREFLAGS_ENVIRONMENT}")
 
 foreach(ranks 3 4)
   add_test(NAME paraview.pvbatch.np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${SLIC_PVBATCH}
-            --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_pvbatch.py --plugin ${plugin}
-            --data ${ct} --baselines ${baselines} --out ${out}/pvbatch-np${ranks})
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${SLIC_MPIEXEC_PREFLAGS}
+            ${SLIC_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_pvbatch.py
+            --plugin ${plugin} --data ${ct} --baselines ${baselines} --out ${out}/pvbatch-np${ranks})
   set_tests_properties(paraview.pvbatch.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-    PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON)
+    PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
 endforeach()
 
 foreach(ranks 1 4)
   add_test(NAME paraview.client_server.np${ranks}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server.py --ranks ${ranks}
+    COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server.py --ranks ${ranks}
             --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
             --plugin ${plugin} --data ${ct} --baselines ${baselines} --out ${out}/client-server-np${ranks})
   set_tests_properties(paraview.client_server.np${ranks} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-    RUN_SERIAL ON)
+    RUN_SERIAL ON ${preflags_environment} ${skip})
 endforeach()
 
 # The plugin links VTK only as ParaView 5.11's own -pv5.11 libraries (never Debian's libvtk9).
@@ -40,26 +44,26 @@ set_tests_properties(paraview.links_only_paraview_vtk PROPERTIES LABELS paraview
 # replays). 36 cases (40 cameras) each, 2 to 4 minutes on 2 cores; --cameras N for a longer run.
 foreach(ranks 2 3 4 5)
   add_test(NAME paraview.random_cameras.np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${SLIC_PVBATCH}
-            --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_random_cameras.py --plugin ${plugin}
-            --data ${ct} --out ${out}/random-cameras-np${ranks})
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${SLIC_MPIEXEC_PREFLAGS}
+            ${SLIC_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_random_cameras.py
+            --plugin ${plugin} --data ${ct} --out ${out}/random-cameras-np${ranks})
   set_tests_properties(paraview.random_cameras.np${ranks} PROPERTIES LABELS paraview TIMEOUT 900 PROCESSORS 2
-    PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON)
+    PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
 endforeach()
 
 # The same cameras moved through a pvpython client's vtkCamera, on pvserver with 4 ranks.
 add_test(NAME paraview.client_server.random_cameras
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server_cameras.py --ranks 4
+  COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server_cameras.py --ranks 4
           --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
           --plugin ${plugin} --data ${ct} --out ${out}/client-server-random-cameras)
 set_tests_properties(paraview.client_server.random_cameras PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-  RUN_SERIAL ON)
+  RUN_SERIAL ON ${preflags_environment} ${skip})
 
 # One pvserver rank killed with SIGKILL while a pvpython client renders: within 30 s the client
 # must be gone (its renders returned or raised) and so must every rank.
 add_test(NAME paraview.server_rank_killed
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_server_rank_killed.py --ranks 4
+  COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_server_rank_killed.py --ranks 4
           --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
           --plugin ${plugin} --data ${ct} --limit 30)
 set_tests_properties(paraview.server_rank_killed PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-  PASS_REGULAR_EXPRESSION "server rank killed: all checks passed" RUN_SERIAL ON)
+  PASS_REGULAR_EXPRESSION "server rank killed: all checks passed" RUN_SERIAL ON ${preflags_environment} ${skip})

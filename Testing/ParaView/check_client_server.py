@@ -21,6 +21,8 @@ STARTUP_SECONDS = 120
 CLIENT_SECONDS = 300
 SHUTDOWN_SECONDS = 60
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Common"))
+from mpiexec_flags import mpiexec_preflags  # noqa: E402
 
 
 def free_port():
@@ -46,7 +48,7 @@ class ServerOutput(threading.Thread):
 
 
 def start_server(args, port):
-    command = [args.mpiexec, "-n", str(args.ranks), "--oversubscribe", args.pvserver,
+    command = [args.mpiexec, "-n", str(args.ranks), *mpiexec_preflags(args.mpiexec), args.pvserver,
                f"--server-port={port}", "--force-offscreen-rendering"]
     print("starting:", " ".join(command), flush=True)
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

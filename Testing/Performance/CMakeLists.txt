@@ -33,7 +33,7 @@ target_link_libraries(slic-soak PRIVATE slic_testing)
 
 # The benchmarks must at least run: a tiny smoke run of each, not timed.
 add_test(NAME mpi.slic-bench.smoke
-  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS} $<TARGET_FILE:slic-bench>
           --algorithm slic,reference --rle both --size 64x48 --views 2 --frames 2 --format rgba32f
           --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv)
 set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
@@ -42,13 +42,13 @@ add_test(NAME unit.slic-schedule-bench.smoke
   COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3)
 set_tests_properties(unit.slic-schedule-bench.smoke PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME mpi.slic-soak.smoke
-  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 --oversubscribe $<TARGET_FILE:slic-soak>
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${SLIC_MPIEXEC_PREFLAGS} $<TARGET_FILE:slic-soak>
           --frames 200 --size 48 --pool 8)
 set_tests_properties(mpi.slic-soak.smoke PROPERTIES LABELS "mpi;soak" TIMEOUT 600 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
 if(SLIC_ENABLE_VTK)
   add_test(NAME mpi.slic-bench.icet.smoke
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench>
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS} $<TARGET_FILE:slic-bench>
             --algorithm slic,icet-bswap,icet-radixk,icet-radixkr,icet-tree,icet-automatic --size 64x48 --views 2
             --frames 1)
   set_tests_properties(mpi.slic-bench.icet.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
@@ -58,18 +58,21 @@ if(SLIC_ENABLE_VTK)
   # The image cache: a run from a freshly filled cache composites exactly what a run that renders
   # does, and a damaged cache stops every rank with an error (check_image_cache.py).
   add_test(NAME render.slic-bench.image-cache
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_image_cache.py --bench $<TARGET_FILE:slic-bench>
-            --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
+    COMMAND ${SLIC_NEEDS_DISPLAY} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_image_cache.py
+            --bench $<TARGET_FILE:slic-bench> --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
             --work ${CMAKE_BINARY_DIR}/Testing/image-cache)
-  set_tests_properties(render.slic-bench.image-cache PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2)
+  set_tests_properties(render.slic-bench.image-cache PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "${SLIC_MPIEXEC_PREFLAGS_ENVIRONMENT}" SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
   # The spans of the paper's Figures 11 and 12, counted without rendering, against the spans SLIC
   # scheduled in rendered runs of the same views (check_schedule_spans.py).
   add_test(NAME render.slic-schedule-bench.spans
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schedule_spans.py --bench $<TARGET_FILE:slic-bench>
-            --schedule-bench $<TARGET_FILE:slic-schedule-bench> --mpiexec ${MPIEXEC_EXECUTABLE}
-            --data ${CMAKE_BINARY_DIR}/Data --work ${CMAKE_BINARY_DIR}/Testing/schedule-spans)
+    COMMAND ${SLIC_NEEDS_DISPLAY} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schedule_spans.py
+            --bench $<TARGET_FILE:slic-bench> --schedule-bench $<TARGET_FILE:slic-schedule-bench>
+            --mpiexec ${MPIEXEC_EXECUTABLE} --data ${CMAKE_BINARY_DIR}/Data
+            --work ${CMAKE_BINARY_DIR}/Testing/schedule-spans)
   set_tests_properties(render.slic-schedule-bench.spans PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
-    PASS_REGULAR_EXPRESSION "counts the spans slic-bench schedules")
+    PASS_REGULAR_EXPRESSION "counts the spans slic-bench schedules"
+    ENVIRONMENT "${SLIC_MPIEXEC_PREFLAGS_ENVIRONMENT}" SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
 endif()
 # The alpha-beta model of the paper's cluster against hand-computed predictions.
 add_test(NAME python.cluster_model

@@ -17,6 +17,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Common"))
+from mpiexec_flags import mpiexec_preflags  # noqa: E402
+
 RANKS, SIZE, VIEWS = 3, 128, 2
 TIMED = {"time_s", "schedule_s"}
 
@@ -26,7 +29,7 @@ def fail(message):
 
 
 def bench(args, extra, environment=None, expect_success=True):
-    command = [args.mpiexec, "-n", str(RANKS), "--oversubscribe", args.bench, "--scene", "ct",
+    command = [args.mpiexec, "-n", str(RANKS), *mpiexec_preflags(args.mpiexec), args.bench, "--scene", "ct",
                "--data", args.data, "--size", f"{SIZE}x{SIZE}", "--views", str(VIEWS), "--frames", "1",
                "--algorithm", "slic,direct-send,binary-swap", "--rle", "both"] + extra
     try:

@@ -15,6 +15,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Common"))
+from mpiexec_flags import mpiexec_preflags  # noqa: E402
+
 SIZE, VIEWS = "160x120", 3
 
 
@@ -39,8 +42,9 @@ def spans_by_view(path, key):
 def check(args, ranks):
     rendered = os.path.join(args.work, f"rendered-n{ranks}.csv")
     counted = os.path.join(args.work, f"counted-n{ranks}.csv")
-    run([args.mpiexec, "-n", str(ranks), "--oversubscribe", args.bench, "--scene", "ct", "--data", args.data,
-         "--size", SIZE, "--views", str(VIEWS), "--frames", "1", "--algorithm", "slic", "--csv", rendered])
+    run([args.mpiexec, "-n", str(ranks), *mpiexec_preflags(args.mpiexec), args.bench, "--scene", "ct",
+         "--data", args.data, "--size", SIZE, "--views", str(VIEWS), "--frames", "1", "--algorithm", "slic",
+         "--csv", rendered])
     no_display = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     run([args.schedule_bench, "--scene", "ct", "--data", args.data, "--blocks", str(ranks), "--size", SIZE,
          "--views", str(VIEWS), "--csv", counted], no_display)

@@ -38,6 +38,9 @@ mkdir -p "$out"
 build="$(cd "$build" && pwd)" out="$(cd "$out" && pwd)"
 data="$build/Data"
 cache_root="$out/image-cache"
+# mpiexec's flags before the program: SLIC_MPIEXEC_PREFLAGS (./slic passes the build's
+# MPIEXEC_PREFLAGS), else --oversubscribe, which Open MPI needs for more ranks than cores.
+read -r -a preflags <<< "${SLIC_MPIEXEC_PREFLAGS---oversubscribe}"
 
 # The CT if it can be had, else the boxes; says which, and why.
 choose_scene() {
@@ -60,7 +63,7 @@ prerender() {
   local n=$1 size=$2
   echo "[paper]   pre-rendering the CT on $n ranks at ${size}x${size}, $views views"
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    xvfb-run -a -s -noreset mpiexec -n "$n" --oversubscribe \
+    xvfb-run -a -s -noreset mpiexec -n "$n" "${preflags[@]}" \
     "$build/bin/slic-bench" --scene ct --data "$data" --size "${size}x${size}" --views "$views" --format rgba8 \
     --image-cache "$cache_root/n$n-s$size" --prerender | sed 's/^/[paper]   /'
 }

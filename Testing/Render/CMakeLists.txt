@@ -1,41 +1,45 @@
 # Render regressions (label render) and the Python example (label python), all through
-# /usr/bin/python3 with the build's `slic` package, under the X server ./slic test starts.
+# /usr/bin/python3 with the build's `slic` package, under the X server ./slic test starts; those
+# that render skip without one (SLIC_NEEDS_DISPLAY).
 set(python /usr/bin/python3)
-set(python_path "PYTHONPATH=${CMAKE_BINARY_DIR}/lib/python3/dist-packages")
+set(python_path "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIC_PYTHON_DESTINATION}")
+set(needs_display ${SLIC_NEEDS_DISPLAY})
+set(skip SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
 set(baselines ${PROJECT_SOURCE_DIR}/Data/Baseline)
 set(example ${PROJECT_SOURCE_DIR}/Documentation/Examples/parallel_volume.py)
 
 foreach(ranks 2 3 4 8)
   add_test(NAME render.ParallelVolume.np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_parallel_volume.py --data ${CMAKE_BINARY_DIR}/Data
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${SLIC_MPIEXEC_PREFLAGS}
+            ${python} ${CMAKE_CURRENT_SOURCE_DIR}/check_parallel_volume.py --data ${CMAKE_BINARY_DIR}/Data
             --baselines ${baselines})
   set_tests_properties(render.ParallelVolume.np${ranks} PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
-    ENVIRONMENT "${python_path}" DEPENDS python.import)
+    ENVIRONMENT "${python_path}" DEPENDS python.import ${skip})
 endforeach()
 
 foreach(ranks 3 4)
   add_test(NAME render.ZBuffer.np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_zbuffer.py --data ${CMAKE_BINARY_DIR}/Data --baselines ${baselines})
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${SLIC_MPIEXEC_PREFLAGS}
+            ${python} ${CMAKE_CURRENT_SOURCE_DIR}/check_zbuffer.py --data ${CMAKE_BINARY_DIR}/Data
+            --baselines ${baselines})
   set_tests_properties(render.ZBuffer.np${ranks} PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
-    ENVIRONMENT "${python_path}")
+    ENVIRONMENT "${python_path}" ${skip})
 endforeach()
 
 # Random cameras moved on rank 0 and rebuilt on the others from what vtkSynchronizedRenderers
 # sends (two fixed seeds and a new one per run, printed; --seed replays one).
 foreach(ranks 3 4)
   add_test(NAME render.RandomCameras.np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_random_cameras.py --data ${CMAKE_BINARY_DIR}/Data
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${SLIC_MPIEXEC_PREFLAGS}
+            ${python} ${CMAKE_CURRENT_SOURCE_DIR}/check_random_cameras.py --data ${CMAKE_BINARY_DIR}/Data
             --out ${CMAKE_BINARY_DIR}/Testing/random_cameras-np${ranks})
   set_tests_properties(render.RandomCameras.np${ranks} PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
-    ENVIRONMENT "${python_path}" DEPENDS python.import)
+    ENVIRONMENT "${python_path}" DEPENDS python.import ${skip})
 endforeach()
 
 foreach(ranks 1 2 3 4)
   add_test(NAME python.CompositerErrors.np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${SLIC_MPIEXEC_PREFLAGS} ${python}
             ${CMAKE_CURRENT_SOURCE_DIR}/check_compositer_errors.py)
   set_tests_properties(python.CompositerErrors.np${ranks} PROPERTIES LABELS python TIMEOUT 300 PROCESSORS 2
     ENVIRONMENT "${python_path}")
@@ -47,23 +51,23 @@ set_tests_properties(python.import PROPERTIES LABELS python ENVIRONMENT "${pytho
 # Installed into a prefix, the package imports from that prefix's site-packages.
 set(prefix ${CMAKE_BINARY_DIR}/Testing/install-prefix)
 add_test(NAME python.install
-  COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${prefix}' > /dev/null && PYTHONPATH='${prefix}/lib/python3/dist-packages' ${python} -c \"import slic; assert slic.__file__.startswith('${prefix}'), slic.__file__; print('installed', slic.vtkRadixKCompositer().GetAlgorithm())\"")
+  COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${prefix}' > /dev/null && PYTHONPATH='${prefix}/${SLIC_PYTHON_DESTINATION}' ${python} -c \"import slic; assert slic.__file__.startswith('${prefix}'), slic.__file__; print('installed', slic.vtkRadixKCompositer().GetAlgorithm())\"")
 set_tests_properties(python.install PROPERTIES LABELS python PASS_REGULAR_EXPRESSION "installed radix-k")
 
 foreach(algorithm slic direct-send binary-swap radix-k)
   set(image ${CMAKE_BINARY_DIR}/Testing/parallel_volume-${algorithm}.png)
   add_test(NAME python.parallel_volume.${algorithm}
-    COMMAND sh -c "rm -f '${image}' && '${MPIEXEC_EXECUTABLE}' -n 4 --oversubscribe ${python} '${example}' --algorithm ${algorithm} --size 256x256 --data '${CMAKE_BINARY_DIR}/Data' --output '${image}' && ${python} '${CMAKE_CURRENT_SOURCE_DIR}/image_difference.py' '${image}' '${baselines}/ct-np4-view0.png'")
+    COMMAND ${needs_display} sh -c "rm -f '${image}' && '${MPIEXEC_EXECUTABLE}' -n 4 ${SLIC_MPIEXEC_PREFLAGS_WORDS} ${python} '${example}' --algorithm ${algorithm} --size 256x256 --data '${CMAKE_BINARY_DIR}/Data' --output '${image}' && ${python} '${CMAKE_CURRENT_SOURCE_DIR}/image_difference.py' '${image}' '${baselines}/ct-np4-view0.png'")
   set_tests_properties(python.parallel_volume.${algorithm} PROPERTIES LABELS python TIMEOUT 600 PROCESSORS 2
-    ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:")
+    ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:" ${skip})
 endforeach()
 
 # slic-bench on the real volumes must at least run: tiny smoke runs, not timed.
 foreach(scene ct mri)
   add_test(NAME render.slic-bench.${scene}.smoke
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:slic-bench> --scene ${scene}
-            --algorithm slic,direct-send,binary-swap,radix-k --rle both --size 96x64 --views 2 --frames 1
-            --data ${CMAKE_BINARY_DIR}/Data)
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
+            $<TARGET_FILE:slic-bench> --scene ${scene} --algorithm slic,direct-send,binary-swap,radix-k --rle both
+            --size 96x64 --views 2 --frames 1 --data ${CMAKE_BINARY_DIR}/Data)
   set_tests_properties(render.slic-bench.${scene}.smoke PROPERTIES LABELS render TIMEOUT 300 PROCESSORS 2
-    FAIL_REGULAR_EXPRESSION "error:")
+    FAIL_REGULAR_EXPRESSION "error:" ${skip})
 endforeach()
