@@ -122,6 +122,47 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <StringVectorProperty name="LastPropertyError"
+                            command="GetLastPropertyError"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          The last property value the server's view refused (a raw value outside the property's
+          domain), the same on every rank; empty once that property is given a value it accepts.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="CompositingAlgorithmInfo"
+                         command="GetCompositingAlgorithm"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The algorithm the server's view composites with, which a refused value leaves as it was.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ActivePixelEncodingInfo"
+                         command="GetActivePixelEncoding"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Whether the server's view encodes active pixels.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FootprintCheckInfo"
+                         command="GetFootprintCheck"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Whether the server's view checks the footprints.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="CompositesInParallel"
                          command="GetCompositesInParallel"
                          information_only="1"

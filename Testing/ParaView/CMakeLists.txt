@@ -55,6 +55,15 @@ add_test(NAME paraview.client_server.random_cameras
 set_tests_properties(paraview.client_server.random_cameras PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   RUN_SERIAL ON)
 
+# Raw property values outside their domains, set through a pvpython client: every one of the 3
+# server ranks must print each refusal, and the view must keep its settings and its image.
+add_test(NAME paraview.client_server.refused_properties
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server_properties.py --ranks 3
+          --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
+          --plugin ${plugin} --data ${ct} --out ${out}/client-server-refused-properties)
+set_tests_properties(paraview.client_server.refused_properties PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "client-server properties: all checks passed" RUN_SERIAL ON)
+
 # One pvserver rank killed with SIGKILL while a pvpython client renders: within 30 s the client
 # must be gone (its renders returned or raised) and so must every rank.
 add_test(NAME paraview.server_rank_killed

@@ -30,23 +30,25 @@ def free_port():
 
 
 class ServerOutput(threading.Thread):
-    """Echoes the server's output and notes when it accepts connections. A thread, because a
-    buffered pipe defeats select()."""
+    """Echoes the server's output, keeps its lines and notes when it accepts connections. A
+    thread, because a buffered pipe defeats select()."""
 
     def __init__(self, server):
         super().__init__(daemon=True)
         self.server = server
         self.accepting = threading.Event()
+        self.lines = []
 
     def run(self):
         for line in self.server.stdout:
             print("pvserver:", line.rstrip(), flush=True)
+            self.lines.append(line)
             if "Accepting connection" in line:
                 self.accepting.set()
 
 
-def start_server(args, port):
-    command = [args.mpiexec, "-n", str(args.ranks), "--oversubscribe", args.pvserver,
+def start_server(args, port, mpiexec_options=()):
+    command = [args.mpiexec, "-n", str(args.ranks), "--oversubscribe", *mpiexec_options, args.pvserver,
                f"--server-port={port}", "--force-offscreen-rendering"]
     print("starting:", " ".join(command), flush=True)
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -62,15 +64,31 @@ def wait_until_accepting(server, output):
 
 
 def run_client(args, port):
-    command = [args.pvpython, os.path.join(HERE, "client_server_client.py"), "--port", str(port),
-               "--ranks", str(args.ranks), "--plugin", args.plugin, "--data", args.data,
-               "--baselines", args.baselines, "--out", args.out]
+    return run_pvpython([args.pvpython, os.path.join(HERE, "client_server_client.py"), "--port", str(port),
+                         "--ranks", str(args.ranks), "--plugin", args.plugin, "--data", args.data,
+                         "--baselines", args.baselines, "--out", args.out], CLIENT_SECONDS)
+
+
+def run_pvpython(command, seconds):
+    """The client's exit status, or None when it ran past seconds."""
     print("client:", " ".join(command), flush=True)
     try:
-        return subprocess.run(command, timeout=CLIENT_SECONDS).returncode
+        return subprocess.run(command, timeout=seconds).returncode
     except subprocess.TimeoutExpired:
-        print(f"FAILED: the client did not finish within {CLIENT_SECONDS} s", flush=True)
+        print(f"FAILED: the client did not finish within {seconds} s", flush=True)
         return None
+
+
+def add_self_client_arguments(parser, ranks):
+    """The arguments of a script that is both the driver and, with --client, its pvpython client."""
+    for name in ("plugin", "data", "out"):
+        parser.add_argument("--" + name, required=True)
+    parser.add_argument("--mpiexec")
+    parser.add_argument("--pvserver")
+    parser.add_argument("--pvpython")
+    parser.add_argument("--ranks", type=int, default=ranks)
+    parser.add_argument("--client", action="store_true", help="(internal) run as the pvpython client")
+    parser.add_argument("--port", type=int, help="(with --client) the server's port")
 
 
 def wait_for_exit(server):
@@ -80,14 +98,12 @@ def wait_for_exit(server):
         return None
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    for name in ("mpiexec", "pvserver", "pvpython", "plugin", "data", "baselines", "out"):
-        parser.add_argument("--" + name, required=True)
-    parser.add_argument("--ranks", type=int, required=True)
-    args = parser.parse_args()
+def run_with_server(args, client, mpiexec_options=()):
+    """Starts pvserver, runs client(port) for its status once the server accepts connections, and
+    expects the server to exit cleanly after it; on any failure the server's process group is
+    killed. Returns the failures and the server's output lines."""
     port = free_port()
-    server = start_server(args, port)
+    server = start_server(args, port, mpiexec_options)
     output = ServerOutput(server)
     output.start()
     failures = []
@@ -95,7 +111,7 @@ def main():
         if not wait_until_accepting(server, output):
             failures.append(f"pvserver accepts connections on port {port} within {STARTUP_SECONDS} s")
         else:
-            status = run_client(args, port)
+            status = client(port)
             if status != 0:
                 failures.append(f"the client's checks (status {status})")
             code = wait_for_exit(server)
@@ -106,6 +122,16 @@ def main():
             os.killpg(server.pid, signal.SIGKILL)
             server.wait()
         output.join(timeout=10)
+    return failures, output.lines
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    for name in ("mpiexec", "pvserver", "pvpython", "plugin", "data", "baselines", "out"):
+        parser.add_argument("--" + name, required=True)
+    parser.add_argument("--ranks", type=int, required=True)
+    args = parser.parse_args()
+    failures, _ = run_with_server(args, lambda port: run_client(args, port))
     for failure in failures:
         print("FAILED:", failure, flush=True)
     print("client-server: " + ("all checks passed" if not failures else f"{len(failures)} failure(s)"), flush=True)

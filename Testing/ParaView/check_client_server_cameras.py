@@ -18,8 +18,6 @@ fixed and one new per run, printed; --seed S replays with S alone.
 """
 import argparse
 import os
-import signal
-import subprocess
 import sys
 import time
 
@@ -31,18 +29,12 @@ CLIENT_SECONDS = 480
 
 
 def parse():
+    import check_client_server as cs  # its helpers; no ParaView needed here
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    for name in ("plugin", "data", "out"):
-        parser.add_argument("--" + name, required=True)
-    parser.add_argument("--mpiexec")
-    parser.add_argument("--pvserver")
-    parser.add_argument("--pvpython")
-    parser.add_argument("--ranks", type=int, default=4)
+    cs.add_self_client_arguments(parser, ranks=4)
     parser.add_argument("--cameras", type=int, default=10)
     parser.add_argument("--seed", type=int, help="every camera from this seed")
-    parser.add_argument("--client", action="store_true", help="(internal) run as the pvpython client")
     parser.add_argument("--seeds", help="(with --client) the seeds, comma separated")
-    parser.add_argument("--port", type=int, help="(with --client) the server's port")
     return parser.parse_args()
 
 
@@ -51,26 +43,7 @@ def parse():
 def drive(args):
     import check_client_server as cs  # its helpers; no ParaView needed here
     seeds = [args.seed] if args.seed is not None else list(FIXED_SEEDS) + [int(time.time() * 1000) % (2 ** 31 - 1) + 1]
-    port = cs.free_port()
-    server = cs.start_server(args, port)
-    output = cs.ServerOutput(server)
-    output.start()
-    failures = []
-    try:
-        if not cs.wait_until_accepting(server, output):
-            failures.append(f"pvserver accepts connections on port {port} within {cs.STARTUP_SECONDS} s")
-        else:
-            status = run_client(args, port, seeds)
-            if status != 0:
-                failures.append(f"the client's checks (status {status})")
-            code = cs.wait_for_exit(server)
-            if code != 0:
-                failures.append(f"pvserver exits cleanly within {cs.SHUTDOWN_SECONDS} s of the client (status {code})")
-    finally:
-        if server.poll() is None:
-            os.killpg(server.pid, signal.SIGKILL)
-            server.wait()
-        output.join(timeout=10)
+    failures, _ = cs.run_with_server(args, lambda port: run_client(args, port, seeds))
     for failure in failures:
         print("FAILED:", failure, flush=True)
     print("client-server cameras: " + ("all checks passed" if not failures else f"{len(failures)} failure(s)"),
@@ -79,15 +52,10 @@ def drive(args):
 
 
 def run_client(args, port, seeds):
+    import check_client_server as cs
     command = [args.pvpython, os.path.abspath(__file__), "--client", "--port", str(port), "--plugin", args.plugin,
                "--data", args.data, "--out", args.out, "--cameras", str(args.cameras), "--ranks", str(args.ranks)]
-    command += ["--seeds", ",".join(str(s) for s in seeds)]
-    print("client:", " ".join(command), flush=True)
-    try:
-        return subprocess.run(command, timeout=CLIENT_SECONDS).returncode
-    except subprocess.TimeoutExpired:
-        print(f"FAILED: the client did not finish within {CLIENT_SECONDS} s", flush=True)
-        return None
+    return cs.run_pvpython(command + ["--seeds", ",".join(str(s) for s in seeds)], CLIENT_SECONDS)
 
 
 # -- the client (pvpython) ------------------------------------------------------------------------

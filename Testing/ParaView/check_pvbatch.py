@@ -132,20 +132,14 @@ def check_past_the_pole(checks, reader, args, ranks):
     simple.Delete(view)
 
 
-def check_bad_algorithm(checks, reader, args, ranks):
-    """CompositingAlgorithm 7 through the raw property: refused on every rank, the view keeps the
-    algorithm it had and still composites; the image is RenderView's."""
-    view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"),
-                  lambda v: setattr(v, "CompositingAlgorithm", "DirectSend"))
-    direct_send_bytes = pv_scene.statistics(view)["bytes"]
-    view.GetProperty("CompositingAlgorithm").SetElement(0, 7)
-    view.UpdateVTKObjects()
-    path = pv_scene.save(view, os.path.join(args.out, f"slic-ct-np{ranks}-algorithm7.png"))
-    # Direct send's bytes depend only on the image size: the same count means the same algorithm.
-    stats = check_statistics(checks, view, "volume after CompositingAlgorithm 7", ranks)
-    checks.expect(stats["bytes"] == direct_send_bytes,
-                  f"CompositingAlgorithm 7 refused, DirectSend kept ({stats['bytes']} bytes, as before)")
-    checks.same_image(path, os.path.join(args.out, f"icet-ct-np{ranks}.png"), "volume after CompositingAlgorithm 7")
+def check_refused_values(checks, reader, args, ranks):
+    """CompositingAlgorithm 7, ActivePixelEncoding 5 and FootprintCheck 3 through the raw
+    properties: each refused (the root's LastPropertyError), the view's settings kept, and the image
+    RenderView's. check_client_server_properties.py reads every server rank's errors."""
+    from check_client_server_properties import REFUSED  # the client-server test sets the same values
+    view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"))
+    pv_scene.check_refused_values(checks, view, REFUSED, os.path.join(args.out, f"icet-ct-np{ranks}.png"), args.out,
+                                  f"volume, {ranks} ranks")
     simple.Delete(view)
 
 
@@ -166,7 +160,7 @@ def main():
     check_reduced_image(checks, reader, args, ranks)
     check_opaque(checks, reader, args, ranks)
     check_past_the_pole(checks, reader, args, ranks)
-    check_bad_algorithm(checks, reader, args, ranks)
+    check_refused_values(checks, reader, args, ranks)
     checks.finish()
 
 

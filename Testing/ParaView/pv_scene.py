@@ -14,6 +14,8 @@ import image_difference  # noqa: E402
 
 SIZE = [320, 320]
 ALGORITHMS = ["SLIC", "BinarySwap", "DirectSend", "RadixK"]
+# The view's settable properties, whose values the server's view reports as <name>Info.
+SETTINGS = ("CompositingAlgorithm", "ActivePixelEncoding", "FootprintCheck")
 
 # Soft tissue faint, bone bright: the transfer function of Documentation/Examples/parallel_volume.py.
 CT_POINTS = [(-1024, (0, 0, 0), 0.0), (-300, (0.55, 0.25, 0.15), 0.0), (100, (0.88, 0.60, 0.50), 0.08),
@@ -91,7 +93,44 @@ def statistics(view):
         "status": view.GetPropertyValue("LastFrameStatus"),
         "fallbacks": view.GetPropertyValue("FallbackCount"),
         "outside_footprint": view.GetPropertyValue("LastPixelsOutsideFootprint"),
+        "property_error": view.GetPropertyValue("LastPropertyError"),
+        "settings": {name: view.GetPropertyValue(name + "Info") for name in SETTINGS},
     }
+
+
+def check_refused_values(checks, view, refused, reference, out, what):
+    """Each (property, value) in refused, set through the raw property past its domain, must be
+    refused by the view (LastPropertyError, from the server's root) and change nothing: the
+    server's settings, the bytes (DirectSend's, dense, depend only on the size: ActivePixelEncoding
+    taken as true would send fewer) and the image, against reference. Values the domain accepts
+    must then take and clear the refusal."""
+    view.CompositingAlgorithm = "DirectSend"
+    view.ActivePixelEncoding = 0
+    view.FootprintCheck = 0  # so that 3 taken as true would show
+    simple.Render(view)
+    before = statistics(view)
+    for name, value in refused:
+        label = f"{what}: raw {name} {value}"
+        view.GetProperty(name).SetElement(0, value)
+        view.UpdateVTKObjects()
+        path = save(view, os.path.join(out, f"refused-{name}-{value}.png"))
+        stats = statistics(view)
+        checks.expect(f"{name} {value} is not one of" in stats["property_error"],
+                      f"{label}: refused ({stats['property_error']!r})")
+        checks.expect(stats["settings"] == before["settings"], f"{label}: the server's view kept {stats['settings']}")
+        checks.expect(stats["bytes"] == before["bytes"] and stats["status"] == 0 and stats["error"] == "",
+                      f"{label}: composited as before ({stats['bytes']} bytes, {before['bytes']} before;"
+                      f" status {stats['status']}, error {stats['error']!r})")
+        checks.same_image(path, reference, label + " against RenderView")
+    view.CompositingAlgorithm = "DirectSend"
+    view.FootprintCheck = 1
+    view.ActivePixelEncoding = 1
+    simple.Render(view)
+    stats = statistics(view)
+    checks.expect(stats["property_error"] == "" and stats["settings"] == dict(zip(SETTINGS, (2, 1, 1))),
+                  f"{what}: values in the domain take ({stats['settings']}) and clear the refusal"
+                  f" ({stats['property_error']!r})")
+    checks.expect(0 < stats["bytes"] < before["bytes"], f"{what}: encoded, {stats['bytes']} bytes")
 
 
 class Checks:
@@ -111,9 +150,14 @@ class Checks:
             return
         difference, share = image_difference.difference(image_difference.load_png(result),
                                                         image_difference.load_png(reference))
-        self.expect(difference <= mean and share <= beyond,
-                    f"{what}: mean difference {difference:.3f} (at most {mean}), "
-                    f"{100 * share:.3f}% of pixels beyond 16 levels (at most {100 * beyond:.1f}%)")
+        ok = difference <= mean and share <= beyond
+        message = (f"{what}: mean difference {difference:.3f} (at most {mean}), "
+                   f"{100 * share:.3f}% of pixels beyond 16 levels (at most {100 * beyond:.1f}%)")
+        if not ok and difference != float("inf"):
+            import random_scenes  # imported here: it imports this module
+            message += "; images {}, {}, {}".format(result, reference, random_scenes.write_difference(
+                result, reference, result[:-4] + "-difference.png"))
+        self.expect(ok, message)
 
     def finish(self):
         """Raises on any failure. pvbatch must not call sys.exit: it would skip MPI_Finalize, and

@@ -27,6 +27,10 @@ void vtkSLICCompositingInformation::CopyFromObject(vtkObject* object)
   this->FrameStatus = view->GetLastFrameStatus();
   this->FallbackCount = view->GetFallbackCount();
   this->PixelsOutsideFootprint = view->GetLastPixelsOutsideFootprint();
+  this->CompositingAlgorithm = view->GetCompositingAlgorithm();
+  this->ActivePixelEncoding = view->GetActivePixelEncoding() ? 1 : 0;
+  this->FootprintCheck = view->GetFootprintCheck() ? 1 : 0;
+  this->PropertyError = view->GetLastPropertyError();
 }
 
 void vtkSLICCompositingInformation::CopyToStream(vtkClientServerStream* stream)
@@ -34,22 +38,28 @@ void vtkSLICCompositingInformation::CopyToStream(vtkClientServerStream* stream)
   stream->Reset();
   *stream << vtkClientServerStream::Reply << this->CompositeTime << this->BytesSent
           << this->BytesIntoHost << this->CompositesInParallel << this->CompositingError.c_str()
-          << this->FrameStatus << this->FallbackCount << this->PixelsOutsideFootprint << vtkClientServerStream::End;
+          << this->FrameStatus << this->FallbackCount << this->PixelsOutsideFootprint << this->CompositingAlgorithm
+          << this->ActivePixelEncoding << this->FootprintCheck << this->PropertyError.c_str()
+          << vtkClientServerStream::End;
 }
 
 void vtkSLICCompositingInformation::CopyFromStream(const vtkClientServerStream* stream)
 {
   const char* error = nullptr;
+  const char* propertyError = nullptr;
   if (!stream->GetArgument(0, 0, &this->CompositeTime) || !stream->GetArgument(0, 1, &this->BytesSent) ||
     !stream->GetArgument(0, 2, &this->BytesIntoHost) ||
     !stream->GetArgument(0, 3, &this->CompositesInParallel) || !stream->GetArgument(0, 4, &error) ||
     !stream->GetArgument(0, 5, &this->FrameStatus) || !stream->GetArgument(0, 6, &this->FallbackCount) ||
-    !stream->GetArgument(0, 7, &this->PixelsOutsideFootprint))
+    !stream->GetArgument(0, 7, &this->PixelsOutsideFootprint) ||
+    !stream->GetArgument(0, 8, &this->CompositingAlgorithm) || !stream->GetArgument(0, 9, &this->ActivePixelEncoding) ||
+    !stream->GetArgument(0, 10, &this->FootprintCheck) || !stream->GetArgument(0, 11, &propertyError))
   {
     vtkErrorMacro("malformed SLIC compositing statistics from the server");
     return;
   }
   this->CompositingError = error ? error : "";
+  this->PropertyError = propertyError ? propertyError : "";
 }
 
 void vtkSLICCompositingInformation::PrintSelf(ostream& os, vtkIndent indent)
@@ -63,4 +73,8 @@ void vtkSLICCompositingInformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrameStatus: " << this->FrameStatus << "\n";
   os << indent << "FallbackCount: " << this->FallbackCount << "\n";
   os << indent << "PixelsOutsideFootprint: " << this->PixelsOutsideFootprint << "\n";
+  os << indent << "CompositingAlgorithm: " << this->CompositingAlgorithm << "\n";
+  os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
+  os << indent << "FootprintCheck: " << this->FootprintCheck << "\n";
+  os << indent << "PropertyError: " << this->PropertyError << "\n";
 }

@@ -4,7 +4,8 @@
  *
  * vtkSMSLICRenderViewProxy gathers it from the root rank of the server, where the host rank
  * composited, so that a client reads the frame the server's ranks composited rather than its
- * own view's zeros.
+ * own view's zeros. With them come the settings the server's view holds and the last property
+ * value it refused, which the client's proxy may not know (a raw property it pushed).
  */
 #ifndef vtkSLICCompositingInformation_h
 #define vtkSLICCompositingInformation_h
@@ -36,6 +37,10 @@ public:
   vtkGetMacro(FallbackCount, vtkIdType);
   vtkGetMacro(PixelsOutsideFootprint, vtkIdType);
   const char* GetCompositingError() const { return this->CompositingError.c_str(); }
+  vtkGetMacro(CompositingAlgorithm, int);
+  vtkGetMacro(ActivePixelEncoding, int);
+  vtkGetMacro(FootprintCheck, int);
+  const char* GetPropertyError() const { return this->PropertyError.c_str(); }
 
 protected:
   vtkSLICCompositingInformation();
@@ -53,6 +58,10 @@ private:
   vtkIdType FallbackCount = 0;
   vtkIdType PixelsOutsideFootprint = 0;
   std::string CompositingError;
+  int CompositingAlgorithm = 0;
+  int ActivePixelEncoding = 0;
+  int FootprintCheck = 0;
+  std::string PropertyError;
 };
 
 #endif

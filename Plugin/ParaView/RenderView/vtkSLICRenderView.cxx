@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace
 {
@@ -113,13 +114,31 @@ void vtkSLICRenderView::InstallCompositer()
   }
 }
 
+// Properties reach every process with the same value, so every rank refuses a value alike, and
+// none waits for another: the error is on every rank, and the setting is what it was.
+bool vtkSLICRenderView::Accepts(const char* property, int value, bool valid, const char* accepted)
+{
+  if (valid)
+  {
+    if (this->RefusedProperty == property)
+    {
+      this->LastPropertyError.clear();
+      this->RefusedProperty.clear();
+    }
+    return true;
+  }
+  this->LastPropertyError =
+    std::string(property) + " " + std::to_string(value) + " is not one of " + accepted + "; unchanged";
+  this->RefusedProperty = property;
+  vtkErrorMacro(<< this->LastPropertyError);
+  return false;
+}
+
 void vtkSLICRenderView::SetCompositingAlgorithm(int algorithm)
 {
-  if (!algorithmName(algorithm))
+  if (!this->Accepts("CompositingAlgorithm", algorithm, algorithmName(algorithm) != nullptr,
+        "SLIC (0), BinarySwap (1), DirectSend (2), RadixK (3)"))
   {
-    // Properties reach every process with the same value, so every rank refuses it alike.
-    vtkErrorMacro("CompositingAlgorithm " << algorithm << " is not one of SLIC (0), BinarySwap (1), "
-                                                        "DirectSend (2), RadixK (3); unchanged");
     return;
   }
   if (algorithm != this->CompositingAlgorithm)
@@ -130,22 +149,30 @@ void vtkSLICRenderView::SetCompositingAlgorithm(int algorithm)
   }
 }
 
-void vtkSLICRenderView::SetActivePixelEncoding(bool encode)
+void vtkSLICRenderView::SetActivePixelEncoding(int encode)
 {
-  if (encode != this->ActivePixelEncoding)
+  if (!this->Accepts("ActivePixelEncoding", encode, encode == 0 || encode == 1, "0, 1"))
+  {
+    return;
+  }
+  if (bool(encode) != this->ActivePixelEncoding)
   {
     this->ActivePixelEncoding = encode;
-    this->Compositer->SetActivePixelEncoding(encode);
+    this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
     this->Modified();
   }
 }
 
-void vtkSLICRenderView::SetFootprintCheck(bool check)
+void vtkSLICRenderView::SetFootprintCheck(int check)
 {
-  if (check != this->FootprintCheck)
+  if (!this->Accepts("FootprintCheck", check, check == 0 || check == 1, "0, 1"))
+  {
+    return;
+  }
+  if (bool(check) != this->FootprintCheck)
   {
     this->FootprintCheck = check;
-    this->Compositer->SetFootprintCheck(check);
+    this->Compositer->SetFootprintCheck(this->FootprintCheck);
     this->Modified();
   }
 }

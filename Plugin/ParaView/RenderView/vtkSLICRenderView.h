@@ -21,6 +21,8 @@
 #include "vtkNew.h"          // for the rebuilt camera
 #include "vtkSmartPointer.h" // for the compositer
 
+#include <string> // for the refused property
+
 class vtkCompositedSynchronizedRenderers;
 class vtkSLICStrategyCompositer;
 
@@ -51,10 +53,19 @@ public:
   ///@{
   /**
    * Send only non-background pixels, run-length encoded, as IceT always does. Default on.
+   * 0 or 1: any other value is refused with an error and leaves the setting unchanged (an int,
+   * so that a raw property value is seen as it was sent rather than converted to true).
    */
-  void SetActivePixelEncoding(bool encode);
+  void SetActivePixelEncoding(int encode);
   vtkGetMacro(ActivePixelEncoding, bool);
   ///@}
+
+  /**
+   * The last property value this view refused (which property, the value, and what it accepts),
+   * the same on every rank; empty until one is refused, and again once that property is given a
+   * value it accepts.
+   */
+  const char* GetLastPropertyError() const { return this->LastPropertyError.c_str(); }
 
   ///@{
   /**
@@ -72,9 +83,9 @@ public:
   /**
    * Count, in every frame, the drawn pixels outside each rank's footprint, which SLIC would not
    * composite (a full pass over each rank's image); the count of the last frame, and a warning
-   * the first time one is found. Default off.
+   * the first time one is found. Default off. 0 or 1, as for SetActivePixelEncoding.
    */
-  void SetFootprintCheck(bool check);
+  void SetFootprintCheck(int check);
   vtkGetMacro(FootprintCheck, bool);
   vtkIdType GetLastPixelsOutsideFootprint();
   ///@}
@@ -110,10 +121,12 @@ private:
   void InstallCompositer();
   void SetCompositerBounds(bool ordered);
   void SendTheViewUpTheRootRendersWith();
+  bool Accepts(const char* property, int value, bool valid, const char* accepted);
 
   int CompositingAlgorithm = SLIC;
   bool ActivePixelEncoding = true;
   bool FootprintCheck = false;
+  std::string LastPropertyError, RefusedProperty;
   vtkSmartPointer<vtkSLICStrategyCompositer> Compositer;
   vtkNew<vtkCamera> RebuiltCamera; // the root's camera as the other ranks rebuild it
 };

@@ -25,6 +25,10 @@ void vtkSMSLICRenderViewProxy::UpdatePropertyInformationInternal(vtkSMProperty* 
   vtkSMPropertyHelper(this, "LastFrameStatus").Set(statistics->GetFrameStatus());
   vtkSMPropertyHelper(this, "FallbackCount").Set(statistics->GetFallbackCount());
   vtkSMPropertyHelper(this, "LastPixelsOutsideFootprint").Set(statistics->GetPixelsOutsideFootprint());
+  vtkSMPropertyHelper(this, "LastPropertyError").Set(statistics->GetPropertyError());
+  vtkSMPropertyHelper(this, "CompositingAlgorithmInfo").Set(statistics->GetCompositingAlgorithm());
+  vtkSMPropertyHelper(this, "ActivePixelEncodingInfo").Set(statistics->GetActivePixelEncoding());
+  vtkSMPropertyHelper(this, "FootprintCheckInfo").Set(statistics->GetFootprintCheck());
 }
 
 void vtkSMSLICRenderViewProxy::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,0 +1,111 @@
+"""Raw property values outside their domains, in client-server mode: pvserver on N ranks.
+
+    python3 check_client_server_properties.py --ranks 3 --mpiexec MPIEXEC --pvserver PVSERVER \
+        --pvpython PVPYTHON --plugin SLIC.so --data ct.vti --out DIR
+
+What is tested: a pvpython client sets SLICRenderView's CompositingAlgorithm to 7,
+ActivePixelEncoding to 5 and FootprintCheck to 3 through the raw properties (SetElement and
+UpdateVTKObjects, which no domain checks), rendering after each. Every server rank must refuse each
+value with an error on its stderr, exactly once; the client must read the refusal
+(LastPropertyError) and the settings the server kept (<name>Info); each next frame must composite
+as before and match RenderView's image on the same server (pv_scene.check_refused_values).
+
+How: this file is both the driver and the client, as check_client_server_cameras.py is. The
+driver (plain /usr/bin/python3) starts pvserver under mpiexec with --tag-output, so that each line
+of the server's output names its rank, runs itself under pvpython with --client, expects the
+server to exit cleanly, and then reads every rank's errors from the output. Every wait is bounded.
+"""
+import argparse
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import check_client_server as cs  # noqa: E402 (its helpers; no ParaView needed here)
+# (property, value): each outside its domain, as a script past the domain sends it.
+REFUSED = (("CompositingAlgorithm", 7), ("ActivePixelEncoding", 5), ("FootprintCheck", 3))
+CLIENT_SECONDS = 300
+# "[job,rank]<stderr>:" then vtkLogger's "ERR|" line, as mpiexec --tag-output prints it.
+REFUSAL = re.compile(r"^\[\d+,(\d+)\]<stderr>:.*ERR\|.*vtkSLICRenderView.*: (\w+ -?\d+) is not one of")
+
+
+def parse():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    cs.add_self_client_arguments(parser, ranks=3)
+    return parser.parse_args()
+
+
+# -- the driver (/usr/bin/python3) ----------------------------------------------------------------
+
+def drive(args):
+    failures, lines = cs.run_with_server(args, lambda port: run_client(args, port), ["--tag-output"])
+    failures += refusal_failures(lines, args.ranks)
+    for failure in failures:
+        print("FAILED:", failure, flush=True)
+    print("client-server properties: " + ("all checks passed" if not failures else f"{len(failures)} failure(s)"),
+          flush=True)
+    return 1 if failures else 0
+
+
+def refusal_failures(lines, ranks):
+    """Every rank must have printed each refusal once, and no other."""
+    printed = {rank: [] for rank in range(ranks)}
+    for line in lines:
+        match = REFUSAL.match(line)
+        if match:
+            printed.setdefault(int(match.group(1)), []).append(match.group(2))
+    expected = sorted(f"{name} {value}" for name, value in REFUSED)
+    failures = []
+    for rank, refusals in sorted(printed.items()):
+        ok = sorted(refusals) == expected
+        print(("ok: " if ok else "FAILED: ") + f"server rank {rank} printed the refusals {refusals}", flush=True)
+        if not ok:
+            failures.append(f"server rank {rank} printed the refusals {refusals}, not {expected}")
+    return failures
+
+
+def run_client(args, port):
+    return cs.run_pvpython([args.pvpython, os.path.abspath(__file__), "--client", "--port", str(port), "--plugin",
+                            args.plugin, "--data", args.data, "--out", args.out, "--ranks", str(args.ranks)],
+                           CLIENT_SECONDS)
+
+
+# -- the client (pvpython) ------------------------------------------------------------------------
+
+def client(args):
+    from paraview import simple
+    import pv_scene
+    simple.Connect("localhost", args.port)
+    simple.LoadPlugin(args.plugin, remote=True)
+    simple.LoadPlugin(args.plugin, remote=False)
+    simple.GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0.0  # render on the server
+    reader = pv_scene.open_ct(args.data)
+    reference = os.path.join(args.out, f"icet-ct-np{args.ranks}.png")
+    for kind in ("RenderView", "SLICRenderView"):
+        view = pv_scene.new_view(kind)
+        pv_scene.show_volume(view, reader)
+        pv_scene.place_camera(view, reader)
+        if kind == "RenderView":
+            pv_scene.save(view, reference)
+            simple.Delete(view)
+    checks = pv_scene.Checks()
+    stats = pv_scene.statistics(view)
+    checks.expect(stats["parallel"] == 1, f"the {args.ranks} server ranks composite with SLIC")
+    pv_scene.check_refused_values(checks, view, REFUSED, reference, args.out, f"{args.ranks} server ranks")
+    simple.Delete(view)
+    simple.Disconnect()
+    checks.finish()
+
+
+def main():
+    args = parse()
+    os.makedirs(args.out, exist_ok=True)
+    if args.client:
+        client(args)
+        return 0
+    return drive(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
