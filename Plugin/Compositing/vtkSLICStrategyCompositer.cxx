@@ -33,6 +33,7 @@ const slic::Problem VolumeWithoutDepth = slic::callerProblem(4);
 const slic::Problem BadOption = slic::callerProblem(5);
 const slic::Problem OutOfMemory = slic::callerProblem(6);
 const slic::Problem DrawnOutsideBounds = slic::callerProblem(7);
+const slic::Problem NoMemoryForRGBA = slic::callerProblem(8);
 
 const char* describe(slic::Problem problem)
 {
@@ -47,6 +48,7 @@ const char* describe(slic::Problem problem)
     "an option of the compositer is out of range (radix-k's RadixK must be at least 2)",
     "the host could not allocate the final image",
     "a rank drew data that its bounds do not hold (SetDrawsOutsideBounds)",
+    "a rank could not allocate the RGBA copy of its RGB pBuf",
   };
   const int index = int(problem) - int(slic::Problem::FirstCaller);
   return index >= 0 && index < int(std::size(texts)) ? texts[index] : nullptr;
@@ -157,8 +159,9 @@ struct vtkSLICStrategyCompositer::Internals
 
   slic::Strategy* CurrentStrategy(vtkSLICStrategyCompositer& self);
   const slic::FrameDescription& DescribeFrame(const vtkSLICStrategyCompositer& self, const std::array<int, 2>& size);
-  slic::ConstImageView LocalImage(
-    bool ordered, vtkDataArray* pBuf, vtkFloatArray* zBuf, const std::array<int, 2>& size, bool rgb);
+  slic::ConstImageView LocalImage(bool ordered, vtkDataArray* pBuf, vtkFloatArray* zBuf,
+    const std::array<int, 2>& size, bool rgb, slic::ProblemSet& problems);
+  const uint8_t* ExpandedRGB(vtkDataArray* pBuf);
   slic::Strategy* CompositeByReference(vtkSLICStrategyCompositer& self, const slic::PreparedFrame& prepared,
     const slic::ConstImageView& local, const std::string& reason);
   void ReadStatistics(vtkSLICStrategyCompositer& self, const slic::Strategy& strategy);
@@ -302,7 +305,7 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(NoRenderer);
   }
-  const bool depthUsable = zBuf && zBuf->GetNumberOfTuples() >= pixels;
+  const bool depthUsable = zBuf && zBuf->GetNumberOfComponents() == 1 && zBuf->GetNumberOfTuples() >= pixels;
   if (!ordered && !depthUsable)
   {
     problems.report(MissingDepth);
@@ -318,7 +321,7 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
 
   const slic::FrameDescription& frame = in.DescribeFrame(*this, size);
   const bool usable = !problems.has(UnsupportedArray) && !problems.has(SizeMismatch) && !problems.has(MissingDepth);
-  const slic::ConstImageView local = in.LocalImage(ordered, usable ? pBuf : nullptr, zBuf, size, rgb);
+  const slic::ConstImageView local = in.LocalImage(ordered, usable ? pBuf : nullptr, zBuf, size, rgb, problems);
   // Sized only for a usable pBuf, and never thrown: a rank that failed alone before the agreement
   // would leave the others waiting in it.
   const bool isHost = in.Communicator->rank() == this->HostRank;
@@ -464,8 +467,8 @@ const slic::FrameDescription& vtkSLICStrategyCompositer::Internals::DescribeFram
 }
 
 // pBuf as the strategies see it; an empty image when pBuf is unusable (the agreement reports it).
-slic::ConstImageView vtkSLICStrategyCompositer::Internals::LocalImage(
-  bool ordered, vtkDataArray* pBuf, vtkFloatArray* zBuf, const std::array<int, 2>& size, bool rgb)
+slic::ConstImageView vtkSLICStrategyCompositer::Internals::LocalImage(bool ordered, vtkDataArray* pBuf,
+  vtkFloatArray* zBuf, const std::array<int, 2>& size, bool rgb, slic::ProblemSet& problems)
 {
   slic::ConstImageView local;
   local.format = vtkFloatArray::SafeDownCast(pBuf) ? slic::PixelFormat::RGBA32F : slic::PixelFormat::RGBA8;
@@ -475,29 +478,41 @@ slic::ConstImageView vtkSLICStrategyCompositer::Internals::LocalImage(
   }
   local.width = size[0];
   local.height = size[1];
+  local.color = rgb ? this->ExpandedRGB(pBuf) : static_cast<const uint8_t*>(pBuf->GetVoidPointer(0));
+  if (rgb && !local.color)
+  {
+    problems.report(NoMemoryForRGBA);
+  }
   const vtkIdType pixels = pBuf->GetNumberOfTuples();
-  if (rgb)
-  {
-    this->Expanded.resize(size_t(pixels) * 4);
-    const unsigned char* source = static_cast<unsigned char*>(pBuf->GetVoidPointer(0));
-    for (vtkIdType i = 0; i < pixels; ++i)
-    {
-      std::memcpy(&this->Expanded[4 * i], source + 3 * i, 3);
-      this->Expanded[4 * i + 3] = 255;
-    }
-    local.color = this->Expanded.data();
-  }
-  else
-  {
-    local.color = static_cast<const uint8_t*>(pBuf->GetVoidPointer(0));
-  }
-  local.colorBytes = size_t(pixels) * slic::colorBytesPerPixel(local.format);
+  local.colorBytes = local.color ? size_t(pixels) * slic::colorBytesPerPixel(local.format) : 0;
   if (!ordered)
   {
     local.depth = zBuf->GetPointer(0);
     local.depthCount = size_t(zBuf->GetNumberOfTuples());
   }
   return local;
+}
+
+// An RGB pBuf as RGBA, or null when the copy cannot be allocated: reported, never thrown, since
+// before the agreement a rank that failed alone would leave the others waiting in it.
+const uint8_t* vtkSLICStrategyCompositer::Internals::ExpandedRGB(vtkDataArray* pBuf)
+{
+  const vtkIdType pixels = pBuf->GetNumberOfTuples();
+  try
+  {
+    this->Expanded.resize(size_t(pixels) * 4);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return nullptr;
+  }
+  const unsigned char* source = static_cast<unsigned char*>(pBuf->GetVoidPointer(0));
+  for (vtkIdType i = 0; i < pixels; ++i)
+  {
+    std::memcpy(&this->Expanded[4 * i], source + 3 * i, 3);
+    this->Expanded[4 * i + 3] = 255;
+  }
+  return this->Expanded.data();
 }
 
 void vtkSLICStrategyCompositer::Internals::ReadStatistics(

@@ -32,6 +32,8 @@
  *   through vtkErrorMacro and GetLastError, and the host's pBuf is overwritten with a magenta
  *   and black checkerboard, so a failed frame can never pass for a rendering.
  * Problems are agreed in the collective the frame makes anyway; nothing thrown inside escapes.
+ * Before that collective nothing throws (an allocation that fails there is a problem like the
+ * others); what the strategy throws after it fails the frame on the ranks that threw it.
  *
  * With FootprintCheck on, SLIC counts the drawn pixels that lie outside their rank's footprint
  * (GetPixelsOutsideFootprint), which it would not composite; when there are any, the frame falls

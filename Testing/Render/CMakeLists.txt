@@ -41,6 +41,16 @@ foreach(ranks 1 2 3 4)
     ENVIRONMENT "${python_path}")
 endforeach()
 
+# std::bad_alloc provoked by an address-space limit, on every rank and on one: stopped at the
+# compositer's boundary or agreed before the exchange, and the next frame exact.
+foreach(ranks 1 2 3 4)
+  add_test(NAME python.CompositerExceptions.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${python}
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_compositer_exceptions.py)
+  set_tests_properties(python.CompositerExceptions.np${ranks} PROPERTIES LABELS python TIMEOUT 300 PROCESSORS 2
+    ENVIRONMENT "${python_path}" PASS_REGULAR_EXPRESSION "next frames exact")
+endforeach()
+
 add_test(NAME python.import COMMAND ${python} -c "import slic; slic.vtkSLICCompositer(); print('import slic: ok')")
 set_tests_properties(python.import PROPERTIES LABELS python ENVIRONMENT "${python_path}")
 

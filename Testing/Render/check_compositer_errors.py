@@ -2,9 +2,9 @@
 """The VTK compositers' own checks and their z-buffer drop-in use, without rendering.
 
 Under mpiexec: every rank makes a synthetic RGBA image with depth. Bad calls (an array of the
-wrong kind, ordered compositing without a renderer) must fail on every rank with the same message,
-status FAILED, and an image on rank 0 that cannot pass for a rendering (the magenta and black
-checkerboard), leaving the other ranks' pBuf alone. An out-of-range option leaves a sound frame,
+wrong kind, a zBuf of two components, ordered compositing without a renderer) must fail on every
+rank with the same message, status FAILED, and an image on rank 0 that cannot pass for a rendering
+(the magenta and black checkerboard), leaving the other ranks' pBuf alone. An out-of-range option leaves a sound frame,
 so it must fall back to the reference strategy on every rank (status FELL_BACK, the reason given)
 and still give the right image. Every valid call must give, on rank 0, the nearest-depth merge
 that numpy computes from every rank's image.
@@ -24,15 +24,25 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the render window's impleme
 WIDTH, HEIGHT = 37, 23
 
 
-def synthetic(rank):
-    """Rank r draws a disc of its own colour at its own depths; the rest is background."""
-    y, x = numpy.mgrid[0:HEIGHT, 0:WIDTH]
-    inside = (x - 8 - 5 * rank) ** 2 + (y - 11) ** 2 < 60
-    color = numpy.zeros((HEIGHT * WIDTH, 4), numpy.uint8)
+def synthetic(rank, width=WIDTH, height=HEIGHT):
+    """Rank r draws a disc of its own colour at its own depths; the rest is background. Other sizes
+    than WIDTH x HEIGHT scale the disc."""
+    sx, sy = width / WIDTH, height / HEIGHT
+    y, x = numpy.mgrid[0:height, 0:width]
+    inside = ((x - sx * (8 + 5 * rank)) / sx) ** 2 + ((y - sy * 11) / sy) ** 2 < 60
+    color = numpy.zeros((height * width, 4), numpy.uint8)
     color[inside.ravel()] = (40 * rank + 20, 200 - 30 * rank, 90, 255)
-    depth = numpy.ones(HEIGHT * WIDTH, numpy.float32)
-    depth[inside.ravel()] = (0.3 + 0.05 * rank + 0.001 * x.ravel()[inside.ravel()]).astype(numpy.float32)
+    depth = numpy.ones(height * width, numpy.float32)
+    depth[inside.ravel()] = (0.3 + 0.05 * rank + 0.001 * x.ravel()[inside.ravel()] / sx).astype(numpy.float32)
     return color, depth
+
+
+def nearest_depth(images):
+    """The z-buffer merge of (colour, depth) images: each pixel from the image nearest there."""
+    depths = numpy.stack([d for _, d in images])
+    colors = numpy.stack([c for c, _ in images])
+    nearest = depths.argmin(axis=0)
+    return colors[nearest, numpy.arange(depths.shape[1])], depths.min(axis=0)
 
 
 def arrays(color, depth):
@@ -54,13 +64,10 @@ def main():
     def expect_merge(name, compositer, pbuf, zbuf):
         if rank != 0:
             return
-        depths = numpy.stack([d for _, d in everyone])
-        colors = numpy.stack([c for c, _ in everyone])
-        nearest = depths.argmin(axis=0)
-        expected_color = colors[nearest, numpy.arange(depths.shape[1])]
+        expected_color, expected_depth = nearest_depth(everyone)
         if not numpy.array_equal(vtk_to_numpy(pbuf), expected_color):
             failures.append(f"{name}: the composited colour is not the nearest-depth merge")
-        if not numpy.array_equal(vtk_to_numpy(zbuf), depths.min(axis=0)):
+        if not numpy.array_equal(vtk_to_numpy(zbuf), expected_depth):
             failures.append(f"{name}: the composited depth is not the nearest depth")
         if ranks > 1 and compositer.GetBytesIntoHost() == 0:
             failures.append(f"{name}: no bytes reached the host")
@@ -100,6 +107,10 @@ def main():
     by_components = slic.vtkSLICCompositer()
     by_components.SetController(controller)
     expect_error("two components", by_components, two, numpy_to_vtk(depth, deep=True), "RGBA")
+    # Two components read as one depth each were the wrong depths: a float or RGB image merged by
+    # them without an error (this RGBA one was refused, but as a volume without depth).
+    pairs = numpy_to_vtk(numpy.repeat(depth, 2).reshape(-1, 2), deep=True)
+    expect_error("a zBuf of two components", by_components, arrays(color, depth)[0], pairs, "one depth per pixel")
     expect_error("no controller", slic.vtkBinarySwapCompositer(), *arrays(color, depth), "need a vtkMPIController",
                  marked_on_every_rank=True)
     # A renderer far larger than pBuf: the host must not try to allocate the final image at the
