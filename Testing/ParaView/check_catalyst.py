@@ -27,7 +27,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Render"))
+sys.path.insert(0, os.path.join(HERE, "..", "Common"))
 import image_difference  # noqa: E402
+from mpiexec_flags import mpiexec_preflags  # noqa: E402
 
 EXAMPLES = os.path.join(HERE, "..", "..", "Documentation", "Examples")
 RUN_SECONDS = 400
@@ -49,7 +51,7 @@ class Checks:
 def simulate(args, view, out):
     """One run of the simulation; returns its exit status (None on a timeout) and its seconds."""
     shutil.rmtree(out, ignore_errors=True)
-    command = [args.mpiexec, "-n", str(args.ranks), "--oversubscribe", args.python,
+    command = [args.mpiexec, "-n", str(args.ranks), *mpiexec_preflags(args.mpiexec), args.python,
                os.path.join(EXAMPLES, "catalyst_simulation.py"), "--view", view, "--out", out,
                "--steps", str(args.steps), "--every", str(args.every)]
     if view == "SLICRenderView":
