@@ -86,6 +86,32 @@ void PartitionExchange::finishAfterFailure(const std::function<void()>& runFrame
   finishing_ = false;
 }
 
+// After a failure: the sends not yet posted go out empty, the receives not yet posted are
+// discarded as they arrive, so that nothing needs the image-sized buffers that may have failed.
+void PartitionExchange::finishRound(const GroupRound& round, int tag, size_t mine, size_t receiveCapacity)
+{
+  Communicator& comm = communicator_;
+  const size_t members = round.members.size();
+  for (size_t m = progress_.sendsPosted; m < members; ++m)
+  {
+    const size_t sendCapacity = sendOffset_[m + 1] - sendOffset_[m];
+    if (m != mine && sendCapacity > 0)
+    {
+      comm.postCompressedSendUpTo(sends_, round.members[m], tag, nullptr, 0, sendCapacity, compressor_);
+    }
+  }
+  for (size_t m = progress_.receivesPosted; m < members; ++m)
+  {
+    if (m != mine && receiveCapacity > 0)
+    {
+      comm.discardReceiveUpTo(round.members[m], tag, receiveCapacity, compressor_);
+    }
+  }
+  comm.waitAll(receives_);
+  comm.waitAll(sends_);
+  completeStep();
+}
+
 // Only a run that finishes after a failure meets steps the failed run completed.
 bool PartitionExchange::skipsCompletedStep()
 {
@@ -177,6 +203,11 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
   {
     sendOffset_[m + 1] = sendOffset_[m] + (m == mine ? 0 : capacity(round.pieces[m]));
   }
+  if (finishing_)
+  {
+    finishRound(round, tag, mine, receiveCapacity);
+    return;
+  }
   sendBuffer_.resize(sendOffset_[members]);
   receiveBuffer_.resize(receiveCapacity * members);
   received_.assign(members, 0);
@@ -197,18 +228,11 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
     if (m != mine && sendCapacity > 0)
     {
       uint8_t* begin = sendBuffer_.data() + sendOffset_[m];
-      const uint8_t* end = finishing_ ? begin : pack(source, round.pieces[m], begin);
+      const uint8_t* end = pack(source, round.pieces[m], begin);
       comm.postCompressedSendUpTo(
         sends_, round.members[m], tag, begin, size_t(end - begin), sendCapacity, compressor_);
     }
     progress_.sendsPosted = m + 1;
-  }
-  if (finishing_)
-  {
-    comm.waitAll(receives_);
-    comm.waitAll(sends_);
-    completeStep();
-    return;
   }
   // The blend writes this rank's piece in place, so a piece already there is set aside first.
   const RangeCodec dense(codec_.layout(), false);
@@ -259,18 +283,9 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
   Communicator& comm = communicator_;
   const int me = comm.rank(), host = frame_->description.hostRank;
   const double start = comm.now();
-  const ConstImageView source = current();
   if (me != host)
   {
-    const size_t sendCapacity = capacity(owned[me]);
-    sendBuffer_.resize(sendCapacity);
-    if (progress_.sendsPosted == 0)
-    {
-      const uint8_t* end = finishing_ ? sendBuffer_.data() : pack(source, owned[me], sendBuffer_.data());
-      comm.postCompressedSendUpTo(
-        sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity, compressor_);
-      progress_.sendsPosted = 1;
-    }
+    sendOwnPiece(owned[me]);
     comm.waitAll(sends_);
     statistics.seconds.collect += comm.now() - start;
     completeStep();
@@ -280,6 +295,12 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
   for (size_t rank = 0; rank < owned.size(); ++rank)
   {
     receiveOffset_[rank + 1] = receiveOffset_[rank] + (int(rank) == host ? 0 : capacity(owned[rank]));
+  }
+  if (finishing_)
+  {
+    discardUnposted(tags::Collect);
+    completeStep();
+    return;
   }
   receiveBuffer_.resize(receiveOffset_.back());
   received_.assign(owned.size(), 0);
@@ -293,12 +314,13 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     }
     progress_.receivesPosted = rank + 1;
   }
-  for (size_t r = 0; r < owned[host].size() && !finishing_; ++r)
+  const ConstImageView source = current();
+  for (const PixelRange& range : owned[host])
   {
-    copyRange(source, codec_.layout(), owned[host][r], result);
+    copyRange(source, codec_.layout(), range, result);
   }
   comm.waitAll(receives_);
-  for (size_t rank = 0; rank < owned.size() && !finishing_; ++rank)
+  for (size_t rank = 0; rank < owned.size(); ++rank)
   {
     if (int(rank) != host)
     {
@@ -309,6 +331,43 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
   }
   statistics.seconds.collect += comm.now() - start;
   completeStep();
+}
+
+// Empty once this rank has failed: the buffer to pack into may be what failed.
+void PartitionExchange::sendOwnPiece(const Piece& piece)
+{
+  if (progress_.sendsPosted > 0)
+  {
+    return;
+  }
+  const int host = frame_->description.hostRank;
+  const size_t sendCapacity = capacity(piece);
+  if (finishing_)
+  {
+    communicator_.postCompressedSendUpTo(sends_, host, tags::Collect, nullptr, 0, sendCapacity, compressor_);
+  }
+  else
+  {
+    sendBuffer_.resize(sendCapacity);
+    const uint8_t* end = pack(current(), piece, sendBuffer_.data());
+    communicator_.postCompressedSendUpTo(
+      sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity, compressor_);
+  }
+  progress_.sendsPosted = 1;
+}
+
+// The host after a failure: what was posted completes, the rest is discarded as it arrives.
+void PartitionExchange::discardUnposted(int tag)
+{
+  for (size_t rank = progress_.receivesPosted; rank + 1 < receiveOffset_.size(); ++rank)
+  {
+    const size_t bytes = receiveOffset_[rank + 1] - receiveOffset_[rank];
+    if (bytes > 0)
+    {
+      communicator_.discardReceiveUpTo(int(rank), tag, bytes, compressor_);
+    }
+  }
+  communicator_.waitAll(receives_);
 }
 
 void exchangeRadixRounds(PartitionExchange& exchange, const std::vector<int32_t>& participants,

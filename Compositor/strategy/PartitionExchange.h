@@ -57,6 +57,9 @@ private:
   };
   bool skipsCompletedStep();
   void completeStep();
+  void finishRound(const GroupRound& round, int tag, size_t mine, size_t receiveCapacity);
+  void sendOwnPiece(const Piece& piece);
+  void discardUnposted(int tag);
 
   // The image this rank's current piece lives in: its own until the first round has blended.
   ConstImageView current() const;

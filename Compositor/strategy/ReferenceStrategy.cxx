@@ -14,7 +14,7 @@ void ReferenceStrategy::compositeFrame(
   auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   const double start = comm.now();
   posted_ = 0;
-  postImages(frame, local);
+  postImages(frame, local, Arrival::Kept);
   comm.waitAll(requests_);
   const double exchanged = comm.now();
   statistics.seconds.exchange = exchanged - start;
@@ -26,16 +26,17 @@ void ReferenceStrategy::compositeFrame(
   statistics.seconds.blend = comm.now() - exchanged;
 }
 
-// The images are whole and in the caller's buffers, so a failed rank still sends its own.
+// The images are whole and in the caller's buffers, so a failed rank still sends its own; a failed
+// host discards the images it had not yet posted for, since their buffer may be what failed.
 void ReferenceStrategy::finishAfterFailure(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView&, Statistics&)
 {
-  postImages(frame, local);
+  postImages(frame, local, Arrival::Discarded);
   communicator().waitAll(requests_);
 }
 
 // Images travel straight from the caller's buffers; the host lays each out as colour then depth.
-void ReferenceStrategy::postImages(const PreparedFrame& frame, const ConstImageView& local)
+void ReferenceStrategy::postImages(const PreparedFrame& frame, const ConstImageView& local, Arrival arrival)
 {
   Communicator& comm = communicator();
   const size_t pixels = size_t(local.pixelCount());
@@ -55,6 +56,19 @@ void ReferenceStrategy::postImages(const PreparedFrame& frame, const ConstImageV
   {
     once([&] { comm.postSend(requests_, host, tags::ReferenceColor, local.color, colorBytes); });
     once([&] { comm.postSend(requests_, host, tags::ReferenceDepth, local.depth, depthBytes); });
+    return;
+  }
+  if (arrival == Arrival::Discarded)
+  {
+    const MessageCompressor uncompressed;
+    for (int rank = 0; rank < comm.size(); ++rank)
+    {
+      if (rank != host)
+      {
+        once([&] { comm.discardReceiveUpTo(rank, tags::ReferenceColor, colorBytes, uncompressed); });
+        once([&] { comm.discardReceiveUpTo(rank, tags::ReferenceDepth, depthBytes, uncompressed); });
+      }
+    }
     return;
   }
   gathered_.resize(imageBytes * size_t(comm.size()));

@@ -19,7 +19,13 @@ protected:
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
 
 private:
-  void postImages(const PreparedFrame& frame, const ConstImageView& local);
+  // What the host does with an image: keeps it, or, after a failure, receives and drops it.
+  enum class Arrival
+  {
+    Kept,
+    Discarded
+  };
+  void postImages(const PreparedFrame& frame, const ConstImageView& local, Arrival arrival);
   void blendImages(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result);
   const uint8_t* imageOf(int rank, const PreparedFrame& frame, const ConstImageView& local) const;
 

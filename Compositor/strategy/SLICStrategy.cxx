@@ -133,15 +133,28 @@ void SLICStrategy::finishAfterFailure(
     geometryAgrees(frame, true, statistics); // every rank learns of the failure and skips the exchange
     return;
   }
-  if (!progress_.receivesPosted)
+  Communicator& comm = communicator();
+  const bool receivesPosted = progress_.receivesPosted;
+  if (!receivesPosted)
   {
+    // Only the plan: the buffers may be what failed, and empty messages need none.
     computeSchedule(frame);
-    planExchange(frame);
-    postReceives();
+    hostRank_ = frame.description.hostRank;
+    planSLICExchange(schedule(), comm.rank(), hostRank_, comm.size(), codec_, frame.orderPosition, plan_);
   }
   postPieces(Payload::Empty);
   postResult(frame, Payload::Empty);
-  Communicator& comm = communicator();
+  for (int rank = 0; rank < comm.size() && !receivesPosted; ++rank)
+  {
+    if (plan_.pieceReceiveCapacity[size_t(rank)] > 0)
+    {
+      comm.discardReceiveUpTo(rank, tags::SLICPieces, plan_.pieceReceiveCapacity[size_t(rank)], compressor_);
+    }
+    if (plan_.resultReceiveCapacity[size_t(rank)] > 0)
+    {
+      comm.discardReceiveUpTo(rank, tags::SLICResults, plan_.resultReceiveCapacity[size_t(rank)], compressor_);
+    }
+  }
   comm.waitAll(pieceReceives_);
   comm.waitAll(resultReceives_);
   comm.waitAll(sends_);
@@ -283,9 +296,10 @@ void SLICStrategy::postPieces(Payload payload)
     const int rank = (hostRank_ + i) % comm.size();
     if (plan_.pieceSendCapacity[rank] > 0)
     {
-      const size_t bytes = payload == Payload::Packed ? packedBytes_[rank] : 0;
-      comm.postCompressedSendUpTo(sends_, rank, tags::SLICPieces, pieceSendBuffer_.data() + pieceSendOffset_[rank],
-        bytes, plan_.pieceSendCapacity[rank], compressor_);
+      const bool packed = payload == Payload::Packed;
+      comm.postCompressedSendUpTo(sends_, rank, tags::SLICPieces,
+        packed ? pieceSendBuffer_.data() + pieceSendOffset_[rank] : nullptr, packed ? packedBytes_[rank] : 0,
+        plan_.pieceSendCapacity[rank], compressor_);
     }
     progress_.piecesPostedTo = i + 1;
   }
@@ -454,7 +468,7 @@ void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
     bytes = size_t(out - resultSendBuffer_.data());
   }
   communicator().postCompressedSendUpTo(sends_, frame.description.hostRank, tags::SLICResults,
-    resultSendBuffer_.data(), bytes, plan_.resultSendCapacity, compressor_);
+    payload == Payload::Packed ? resultSendBuffer_.data() : nullptr, bytes, plan_.resultSendCapacity, compressor_);
   progress_.resultPosted = true;
 }
 

@@ -1,5 +1,7 @@
 #include "strategy/Verdict.h"
 
+#include <utility>
+
 namespace slic
 {
 namespace
@@ -51,7 +53,6 @@ ProblemSet problemsAnotherStrategyAvoids()
   ProblemSet set;
   set.report(Problem::UnsupportedFormat);
   set.report(Problem::DecodeFailure);
-  set.report(Problem::LocalFailure);
   set.report(Problem::GeometryDisagreement);
   return set;
 }
@@ -92,11 +93,10 @@ std::string Verdict::describe(ProblemDescriber caller) const
   return message;
 }
 
-FrameError::FrameError(
-  const std::string& strategy, const Verdict& verdict, ProblemDescriber caller, const std::string& detail)
-  : std::runtime_error("SLIC (" + strategy + "): invalid frame: " + verdict.describe(caller) +
-      (detail.empty() ? "" : "; on this rank: " + detail))
+FrameError::FrameError(const std::string& strategy, const Verdict& verdict, ProblemDescriber caller, std::string detail)
+  : std::runtime_error("SLIC (" + strategy + "): invalid frame: " + verdict.describe(caller))
   , verdict_(verdict)
+  , detail_(std::move(detail))
 {
 }
 

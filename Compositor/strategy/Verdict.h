@@ -32,7 +32,8 @@ enum class Problem : uint8_t
   DescriptionDisagreement,
   BoundsDisagreement,
   CameraDisagreement,
-  // This strategy could not composite the frame; the reference strategy can.
+  // This strategy could not composite the frame; the reference strategy can (not always after a
+  // local failure: see problemsAnotherStrategyAvoids).
   UnsupportedFormat,
   DecodeFailure,
   LocalFailure,
@@ -71,7 +72,8 @@ private:
 };
 
 // The problems the frame can recover from by compositing with the reference strategy, which
-// supports every format and mode and decodes nothing.
+// supports every format and mode and decodes nothing. Not a local failure: mostly memory, of which
+// the reference needs more (every image whole on the host).
 ProblemSet problemsAnotherStrategyAvoids();
 
 // A caller's text for its own problems (from Problem::FirstCaller on); null for one it does not know.
@@ -99,13 +101,16 @@ private:
 class FrameError : public std::runtime_error
 {
 public:
-  // detail: what this rank itself saw, when it has more to say than the verdict.
+  // detail: what this rank itself saw, when it has more to say than the verdict; kept apart, so
+  // that what() is the same text on every rank.
   FrameError(const std::string& strategy, const Verdict& verdict, ProblemDescriber caller = nullptr,
-    const std::string& detail = {});
+    std::string detail = {});
   const Verdict& verdict() const { return verdict_; }
+  const std::string& detail() const { return detail_; }
 
 private:
   Verdict verdict_;
+  std::string detail_;
 };
 
 } // namespace slic

@@ -105,9 +105,10 @@ uint8_t* RequestSet::stage(size_t bytes)
 void Communicator::postCompressedSendUpTo(RequestSet& set, int destination, int tag, const void* data, size_t bytes,
   size_t capacity, MessageCompressor& compressor)
 {
-  if (!compressor.compresses() || capacity == 0)
+  if (!compressor.compresses() || capacity == 0 || bytes == 0)
   {
-    postSendUpTo(set, destination, tag, data, bytes, capacity);
+    // An empty payload is an empty message, compressed or not: no staging to allocate.
+    postSendUpTo(set, destination, tag, data, bytes, compressor.capacity(capacity));
     return;
   }
   const double start = now();
@@ -227,6 +228,22 @@ bool Communicator::completeRequest(RequestSet& set, size_t request, const MPI_St
     traffic_.codecSeconds += now() - start;
   }
   return true;
+}
+
+void Communicator::discardReceiveUpTo(int source, int tag, size_t capacity, const MessageCompressor& compressor)
+{
+  for (size_t chunk = 0, chunks = chunkCount(compressor.capacity(capacity)); chunk < chunks; ++chunk)
+  {
+    MPI_Message message;
+    MPI_Status status;
+    check(MPI_Mprobe(source, tag, comm_, &message, &status), "MPI_Mprobe");
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    discarded_.resize(size_t(count));
+    check(MPI_Mrecv(discarded_.data(), count, MPI_BYTE, &message, &status), "MPI_Mrecv");
+    traffic_.bytesReceived += size_t(count);
+    ++traffic_.messagesReceived;
+  }
 }
 
 void Communicator::clear(RequestSet& set)

@@ -94,6 +94,9 @@ public:
   // once every message has, and the set is then empty. Lets a receiver work on what has arrived
   // while the rest travels.
   int waitAnyMessage(RequestSet& set);
+  // A rank that has failed receives, blocking, a bounded message it will not read, as much as
+  // arrived and no more: empty messages from peers that failed too need no memory at all.
+  void discardReceiveUpTo(int source, int tag, size_t capacity, const MessageCompressor& compressor);
 
   void barrier();
   void allReduceMax(uint64_t* values, int count);
@@ -129,6 +132,7 @@ private:
   int size_ = 1;
   TrafficCounters traffic_;
   bool truncateNextBoundedReceive_ = false;
+  std::vector<uint8_t> discarded_; // what discardReceiveUpTo received
   int sendsBeforeFailure_ = -1;
 };
 

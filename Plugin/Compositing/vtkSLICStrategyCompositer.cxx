@@ -215,6 +215,10 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
   }
   catch (const slic::FrameError& error)
   {
+    if (!error.detail().empty())
+    {
+      vtkWarningMacro(<< "this rank's own failure: " << error.detail()); // LastError stays alike on every rank
+    }
     this->Fail(pBuf, error.what());
   }
   catch (const std::exception& error)

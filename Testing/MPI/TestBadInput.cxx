@@ -182,8 +182,16 @@ TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
         const std::string what = candidate.config.label() + ", rank " + std::to_string(victim) + " failing after " +
           std::to_string(sendsBefore) + " sends";
         comm.setFailSendPostAfter(comm.rank() == victim ? sendsBefore : -1);
-        const std::string message =
-          frameErrorOf(*candidate.strategy, scene.frame, scene.local.view(), scene.result.view());
+        std::string message, detail;
+        try
+        {
+          candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+        }
+        catch (const FrameError& error)
+        {
+          message = error.what();
+          detail = error.detail();
+        }
         comm.setFailSendPostAfter(-1);
         const uint64_t failed = ranksWithError(comm, message);
         ASSERT_TRUE(failed == 0 || failed == uint64_t(comm.size())) << what;
@@ -197,7 +205,8 @@ TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
             "a rank failed during the exchange (out of memory or an internal error) (first on rank " +
             std::to_string(victim) + ")";
           EXPECT_NE(message.find(expectedText), std::string::npos) << what << ": '" << message << "'";
-          EXPECT_EQ(message.find("injected test fault") != std::string::npos, comm.rank() == victim) << what;
+          EXPECT_EQ(detail.find("injected test fault") != std::string::npos, comm.rank() == victim) << what;
+          EXPECT_EQ(message.find("injected"), std::string::npos) << what << ": the message is alike on every rank";
         }
         else if (comm.rank() == 0)
         {

@@ -62,7 +62,9 @@ def rgb_bytes(color, depth):
 CASES = [
     # The host first sizes its final image (colour and depth), which this case does not provoke.
     Case("every rank, direct send's working image", slic.vtkDirectSendCompositer, (1000, 1000), rgba_float,
-         lambda rank, ranks: True, 20, "SLIC (direct-send): std::bad_alloc"),
+         lambda rank, ranks: True, 20,
+         "SLIC (direct-send): invalid frame: a rank failed during the exchange (out of memory or an internal error)"
+         " (first on rank 0)"),
     Case("the last rank, the RGBA copy of its RGB pBuf", slic.vtkSLICCompositer, (2000, 2000), rgb_bytes,
          lambda rank, ranks: rank == ranks - 1, 0, "a rank could not allocate the RGBA copy of its RGB pBuf"),
 ]
