@@ -73,6 +73,13 @@ void PartitionExchange::begin(const PreparedFrame& frame, const ConstImageView& 
 
 void PartitionExchange::finishAfterFailure(const std::function<void()>& runFrameAgain)
 {
+  if (progress_.receivesPosted == 0 && progress_.sendsPosted == 0)
+  {
+    // No request of the step in flight points into them: room to receive and drop the peers' pieces.
+    std::vector<uint8_t>().swap(sendBuffer_);
+    std::vector<uint8_t>().swap(receiveBuffer_);
+    std::vector<uint8_t>().swap(ownPiece_);
+  }
   finishing_ = true;
   try
   {

@@ -137,7 +137,13 @@ void SLICStrategy::finishAfterFailure(
   const bool receivesPosted = progress_.receivesPosted;
   if (!receivesPosted)
   {
-    // Only the plan: the buffers may be what failed, and empty messages need none.
+    // Only the plan: the buffers may be what failed, and empty messages need none. What was
+    // allocated goes back, so that the peers' messages can be received and dropped.
+    for (std::vector<uint8_t>* buffer :
+      { &pieceSendBuffer_, &pieceReceiveBuffer_, &resultSendBuffer_, &resultReceiveBuffer_, &blendScratch_ })
+    {
+      std::vector<uint8_t>().swap(*buffer);
+    }
     computeSchedule(frame);
     hostRank_ = frame.description.hostRank;
     planSLICExchange(schedule(), comm.rank(), hostRank_, comm.size(), codec_, frame.orderPosition, plan_);

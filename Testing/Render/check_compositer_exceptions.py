@@ -48,7 +48,9 @@ HEADROOM = 8 << 20  # what the limit leaves for the call's small allocations; bo
 HANG_SECONDS = 120
 WARM_UP_SIZE = (37, 23)  # a first frame outside the limit makes the communicator and strategy
 
-Case = collections.namedtuple("Case", "name compositer size convert limited host_room expected")
+# host_room: bytes per pixel the limit leaves the host beyond HEADROOM; room(ranks): every limited rank.
+Case = collections.namedtuple("Case", "name compositer size convert limited host_room expected room",
+                              defaults=(lambda ranks: 0,))
 
 
 def rgba_float(color, depth):
@@ -67,6 +69,13 @@ CASES = [
          " (first on rank 0)"),
     Case("the last rank, the RGBA copy of its RGB pBuf", slic.vtkSLICCompositer, (2000, 2000), rgb_bytes,
          lambda rank, ranks: rank == ranks - 1, 0, "a rank could not allocate the RGBA copy of its RGB pBuf"),
+    # After the agreement, on one rank alone: its peers are already exchanging, so it must finish
+    # the exchange without the buffers it could not have (Design.md, "A rank that fails part-way").
+    Case("the last rank but the host, SLIC's message buffers", slic.vtkSLICCompositer, (1000, 1000), rgba_float,
+         lambda rank, ranks: ranks > 1 and rank == ranks - 1, 0,
+         "a rank failed during the exchange (out of memory or an internal error) (first on rank",
+         # Room for one peer's message (20 bytes a pixel over the ranks), not for every buffer SLIC sizes.
+         lambda ranks: 20 // ranks),
 ]
 
 
@@ -164,7 +173,8 @@ def check_case(case, comm, controller):
     composite(compositer, *arrays(case, rank, WARM_UP_SIZE))
     pbuf, zbuf = arrays(case, rank, case.size)
     before = vtk_to_numpy(pbuf).copy()
-    room = HEADROOM + (case.host_room * case.size[0] * case.size[1] if rank == 0 else 0)
+    pixels = case.size[0] * case.size[1]
+    room = HEADROOM + case.room(ranks) * pixels + (case.host_room * pixels if rank == 0 else 0)
     comm.Barrier()
     with watchdog():
         with address_space_limit(room if case.limited(rank, ranks) else None):
@@ -181,7 +191,8 @@ def main():
     controller.Initialize()  # not the global controller: each compositer is given it
     failures = []
     for case in CASES:
-        failures += check_case(case, comm, controller)
+        if any(case.limited(rank, comm.Get_size()) for rank in range(comm.Get_size())):
+            failures += check_case(case, comm, controller)
     failures = [f for part in comm.allgather(failures) for f in part]
     if comm.Get_rank() == 0:
         for failure in failures:
