@@ -29,6 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Render"))
 sys.path.insert(0, os.path.join(HERE, "..", "Common"))
 import image_difference  # noqa: E402
+from checks import Checks  # noqa: E402
 from mpiexec_flags import mpiexec_preflags  # noqa: E402
 
 EXAMPLES = os.path.join(HERE, "..", "..", "Documentation", "Examples")
@@ -37,15 +38,6 @@ MEAN, BEYOND = 0.5, 0.002  # pv_scene.Checks.same_image's defaults, what check_p
 BACKGROUND = [round(255 * c) for c in (0.32, 0.34, 0.43)]  # the pipeline's background
 
 
-class Checks:
-    def __init__(self):
-        self.failures = []
-
-    def expect(self, ok, message):
-        print(("ok: " if ok else "FAILED: ") + message, flush=True)
-        if not ok:
-            self.failures.append(message)
-        return ok
 
 
 def simulate(args, view, out):

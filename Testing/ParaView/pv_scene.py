@@ -10,6 +10,8 @@ import sys
 from paraview import simple
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Render"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Common"))
+import checks  # noqa: E402
 import image_difference  # noqa: E402
 
 SIZE = [320, 320]
@@ -133,16 +135,8 @@ def check_refused_values(checks, view, refused, reference, out, what):
     checks.expect(0 < stats["bytes"] < before["bytes"], f"{what}: encoded, {stats['bytes']} bytes")
 
 
-class Checks:
-    """Collects failures, so that one run reports every difference at once."""
-
-    def __init__(self):
-        self.failures = []
-
-    def expect(self, ok, message):
-        print(("ok: " if ok else "FAILED: ") + message, flush=True)
-        if not ok:
-            self.failures.append(message)
+class Checks(checks.Checks):
+    """With the image comparison against RenderView or a baseline."""
 
     def same_image(self, result, reference, what, mean=0.5, beyond=0.002):
         if not os.path.exists(reference):
