@@ -38,8 +38,6 @@ MEAN, BEYOND = 0.5, 0.002  # pv_scene.Checks.same_image's defaults, what check_p
 BACKGROUND = [round(255 * c) for c in (0.32, 0.34, 0.43)]  # the pipeline's background
 
 
-
-
 def simulate(args, view, out):
     """One run of the simulation; returns its exit status (None on a timeout) and its seconds."""
     shutil.rmtree(out, ignore_errors=True)
