@@ -100,12 +100,15 @@ def check_camera(checks, worst, args, case, views, bounds):
         simple.SaveScreenshot(paths[kind], view, ImageResolution=case["size"])
     problems = rs.statistics_problems(views["SLICRenderView"])
     stats = pv_scene.statistics(views["SLICRenderView"])
-    if stats["parallel"] != 1 or stats["bytes"] <= 0:
+    load = pv_scene.image_difference.load_png
+    reference = load(paths["RenderView"])
+    # A camera that looks away from the volume sees nothing, and then nothing is sent, rightly.
+    shows_data = bool((abs(reference - reference[0]) > 16).any())
+    if stats["parallel"] != 1 or (stats["bytes"] <= 0 and shows_data):
         problems.append(f"the server's ranks did not composite ({stats['bytes']} bytes sent)")
     if states["RenderView"] != states["SLICRenderView"]:
         problems.append("the two views' cameras differ")
-    load = pv_scene.image_difference.load_png
-    mean, share = pv_scene.image_difference.difference(load(paths["SLICRenderView"]), load(paths["RenderView"]))
+    mean, share = pv_scene.image_difference.difference(load(paths["SLICRenderView"]), reference)
     worst[0], worst[1] = max(worst[0], share), max(worst[1], mean)
     ok = share <= BEYOND and not problems
     text = (f"{rs.describe(case)} on {args.ranks} server ranks against RenderView: {100 * share:.3f}% of pixels"
