@@ -69,12 +69,10 @@ const Statistics& Strategy::compositeAgreed(
   {
     compositeFrame(frame, local, result, statistics_);
   }
-  catch (const FrameError&)
-  {
-    throw; // collective by contract
-  }
   catch (...)
   {
+    // Whatever it is, this rank finishes the exchange: were every rank to throw it together, every
+    // rank would finish alike, and none would wait for ever.
     recoverFromLocalFailure(frame, local, result, describeCurrentException());
   }
   // What the communicator counted, plus what a strategy that talks MPI by other means reported.

@@ -79,8 +79,8 @@ protected:
   // The codec this frame's messages use: the option, or what auto chose from earlier frames.
   Compression frameCompression() const { return frameCompression_; }
 
-  // Throws FrameError only when every rank throws it together, before any message is posted.
-  // Anything else it throws is this rank's alone, and finishAfterFailure follows.
+  // Decisions every rank makes together (the geometry check) are recorded in the statistics, not
+  // thrown: anything it throws is taken as this rank's alone, and finishAfterFailure follows.
   virtual void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) = 0;
 
