@@ -17,9 +17,7 @@ int largestPowerOfTwoUpTo(int n)
 } // namespace
 
 BinarySwapStrategy::BinarySwapStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator, options.compression)
-  , activePixels_(options.activePixels)
-  , exchange_(communicator)
+  : PartitionStrategy(communicator, options)
 {
 }
 

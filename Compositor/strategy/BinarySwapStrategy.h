@@ -10,7 +10,7 @@
 namespace slic
 {
 
-class BinarySwapStrategy final : public Strategy
+class BinarySwapStrategy final : public PartitionStrategy
 {
 public:
   BinarySwapStrategy(Communicator& communicator, const StrategyOptions& options);
@@ -19,17 +19,10 @@ public:
 protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
-  void finishAfterFailure(
-    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override
-  {
-    exchange_.finishAfterFailure([&] { compositeFrame(frame, local, result, statistics); });
-  }
 
 private:
   void fold(const PreparedFrame& frame, PixelRange whole, Statistics& statistics);
 
-  bool activePixels_;
-  PartitionExchange exchange_;
   GroupRound round_;
   std::vector<int32_t> participants_;
   std::vector<int> halvings_; // one 2 per round

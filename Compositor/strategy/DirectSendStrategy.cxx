@@ -4,9 +4,7 @@
 namespace slic
 {
 DirectSendStrategy::DirectSendStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator, options.compression)
-  , activePixels_(options.activePixels)
-  , exchange_(communicator)
+  : PartitionStrategy(communicator, options)
 {
 }
 

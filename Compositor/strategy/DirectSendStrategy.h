@@ -8,7 +8,7 @@
 namespace slic
 {
 
-class DirectSendStrategy final : public Strategy
+class DirectSendStrategy final : public PartitionStrategy
 {
 public:
   DirectSendStrategy(Communicator& communicator, const StrategyOptions& options);
@@ -17,15 +17,8 @@ public:
 protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
-  void finishAfterFailure(
-    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override
-  {
-    exchange_.finishAfterFailure([&] { compositeFrame(frame, local, result, statistics); });
-  }
 
 private:
-  bool activePixels_;
-  PartitionExchange exchange_;
   GroupRound round_;
   std::vector<Piece> owned_;
 };

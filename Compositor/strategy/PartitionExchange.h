@@ -85,6 +85,27 @@ private:
   RequestSet receives_, sends_;
 };
 
+// What direct send, binary swap and radix-k share as strategies: the options they read and the
+// exchange; a rank that failed finishes by running the frame again with the exchange finishing.
+class PartitionStrategy : public Strategy
+{
+protected:
+  PartitionStrategy(Communicator& communicator, const StrategyOptions& options)
+    : Strategy(communicator, options.compression)
+    , activePixels_(options.activePixels)
+    , exchange_(communicator)
+  {
+  }
+  void finishAfterFailure(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result,
+    Statistics& statistics) final
+  {
+    exchange_.finishAfterFailure([&] { compositeFrame(frame, local, result, statistics); });
+  }
+
+  bool activePixels_;
+  PartitionExchange exchange_;
+};
+
 // Radix-k rounds over participants, ranks listed front to back: round i groups the participants
 // whose indices differ only in mixed-radix digit i (factors[0] varies fastest), so each group is
 // a run of consecutive blocks in visibility order and each blend an in-order merge. Collective

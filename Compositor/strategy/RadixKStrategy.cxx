@@ -54,10 +54,8 @@ std::vector<int> radixKFactors(int ranks, int k)
 }
 
 RadixKStrategy::RadixKStrategy(Communicator& communicator, const StrategyOptions& options)
-  : Strategy(communicator, options.compression)
-  , activePixels_(options.activePixels)
+  : PartitionStrategy(communicator, options)
   , factors_(radixKFactors(communicator.size(), options.radixK))
-  , exchange_(communicator)
 {
 }
 

@@ -13,7 +13,7 @@ namespace slic
 // first, into as few rounds of at most k as first-fit finds; their product is ranks.
 std::vector<int> radixKFactors(int ranks, int k);
 
-class RadixKStrategy final : public Strategy
+class RadixKStrategy final : public PartitionStrategy
 {
 public:
   RadixKStrategy(Communicator& communicator, const StrategyOptions& options);
@@ -23,16 +23,9 @@ public:
 protected:
   void compositeFrame(
     const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override;
-  void finishAfterFailure(
-    const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics) override
-  {
-    exchange_.finishAfterFailure([&] { compositeFrame(frame, local, result, statistics); });
-  }
 
 private:
-  bool activePixels_;
   std::vector<int> factors_;
-  PartitionExchange exchange_;
   GroupRound round_;
   std::vector<Piece> owned_;
 };
