@@ -38,9 +38,13 @@ add_test(NAME mpi.slic-bench.smoke
           --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv --frame-csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke-frames.csv)
 set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
+# The picture is a PNG written through VTK, so only a build with VTK draws it.
+set(schedule_picture)
+if(SLIC_ENABLE_VTK)
+  set(schedule_picture --picture ${CMAKE_CURRENT_BINARY_DIR}/schedule-smoke.png)
+endif()
 add_test(NAME unit.slic-schedule-bench.smoke
-  COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3
-          --picture ${CMAKE_CURRENT_BINARY_DIR}/schedule-smoke.png)
+  COMMAND slic-schedule-bench --blocks 8 --size 128x128 --views 3 ${schedule_picture})
 set_tests_properties(unit.slic-schedule-bench.smoke PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME mpi.slic-soak.smoke
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${SLIC_MPIEXEC_PREFLAGS} $<TARGET_FILE:slic-soak>
