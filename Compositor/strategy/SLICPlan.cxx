@@ -50,9 +50,10 @@ void clearAll(std::vector<std::vector<SLICPlan::Slot>>& lists, size_t ranks)
   }
 }
 
-uint32_t expectSlice(SLICPlan& plan, std::vector<SLICPlan::Slot>& slots, const Span& span)
+uint32_t expectSlice(SLICPlan& plan, int32_t sender, std::vector<SLICPlan::Slot>& slots, const Span& span)
 {
   slots.push_back({ plan.sliceCount, uint32_t(span.length()) });
+  plan.sliceSender.push_back(sender);
   return plan.sliceCount++;
 }
 
@@ -70,7 +71,8 @@ void addBlendJob(SLICPlan& plan, const Schedule& schedule, uint32_t index, int m
   for (const int32_t rank : orderedCover)
   {
     plan.pieceReceiveCapacity[size_t(rank)] += rank == me ? 0 : bytes;
-    plan.pieces.push_back(rank == me ? SLICPlan::LocalImage : expectSlice(plan, plan.pieceSlots[size_t(rank)], span));
+    plan.pieces.push_back(
+      rank == me ? SLICPlan::LocalImage : expectSlice(plan, rank, plan.pieceSlots[size_t(rank)], span));
   }
   if (job.sendsResult)
   {
@@ -99,6 +101,7 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
   clearAll(plan.resultSlots, peers);
   plan.ownSpans.clear();
   plan.sliceCount = 0;
+  plan.sliceSender.clear();
   plan.pieces.clear();
   plan.blendJobs.clear();
   plan.assemblyJobs.clear();
@@ -130,7 +133,7 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
       auto& slots = role.hostSourceSendsResult ? plan.resultSlots[source] : plan.pieceSlots[source];
       (role.hostSourceSendsResult ? plan.resultReceiveCapacity : plan.pieceReceiveCapacity)[source] +=
         codec.capacity(span.length());
-      plan.assemblyJobs.push_back({ index, expectSlice(plan, slots, span) });
+      plan.assemblyJobs.push_back({ index, expectSlice(plan, role.hostSource, slots, span) });
     }
   }
 }

@@ -55,6 +55,7 @@ struct SLICPlan
   std::vector<std::vector<Slot>> pieceSlots;  // per peer: the slices its piece message holds
   std::vector<std::vector<Slot>> resultSlots; // per peer (host only): the slices its results hold
   uint32_t sliceCount = 0;
+  std::vector<int32_t> sliceSender; // per slice: the peer whose message holds it
   std::vector<uint32_t> pieces; // every blend job's contributors: a slice, or LocalImage
   std::vector<BlendJob> blendJobs;
   std::vector<AssemblyJob> assemblyJobs; // host only

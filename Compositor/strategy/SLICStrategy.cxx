@@ -366,14 +366,6 @@ void SLICStrategy::receivePiecesAndBlend(
 {
   Communicator& comm = communicator();
   const size_t ranks = size_t(comm.size());
-  sliceSender_.resize(plan_.sliceCount);
-  for (size_t peer = 0; peer < ranks; ++peer)
-  {
-    for (const SLICPlan::Slot& slot : plan_.pieceSlots[peer])
-    {
-      sliceSender_[slot.slice] = int32_t(peer);
-    }
-  }
   jobsWaitingOn_.resize(ranks);
   for (auto& jobs : jobsWaitingOn_)
   {
@@ -389,7 +381,7 @@ void SLICStrategy::receivePiecesAndBlend(
       if (piece != SLICPlan::LocalImage)
       {
         ++piecesMissing_[j];
-        jobsWaitingOn_[size_t(sliceSender_[piece])].push_back(j);
+        jobsWaitingOn_[size_t(plan_.sliceSender[piece])].push_back(j);
       }
     }
   }

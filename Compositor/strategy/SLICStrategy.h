@@ -93,9 +93,8 @@ private:
   SLICPlan plan_;
   int hostRank_ = 0;
 
-  // Blend on arrival: who sent each piece message and each slice, and what each blend still lacks.
+  // Blend on arrival: who sent each piece message, and what each blend still lacks.
   std::vector<int> pieceMessageSender_; // by message index in pieceReceives_
-  std::vector<int32_t> sliceSender_;
   std::vector<std::vector<uint32_t>> jobsWaitingOn_; // per peer
   std::vector<uint32_t> piecesMissing_;              // per blend job
 

@@ -63,9 +63,16 @@ int Communicator::startMessage(RequestSet& set, size_t chunks)
   return int(set.chunksLeft_.size() - 1);
 }
 
-// Chunk i of a message carries bytes [i * ChunkBytes, (i + 1) * ChunkBytes) of it, possibly none
-// when the message is shorter than its capacity.
 void Communicator::postSendUpTo(
+  RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity)
+{
+  postSendChunks(set, destination, tag, data, bytes, capacity);
+  traffic_.payloadBytesSent += bytes;
+}
+
+// Chunk i of a message carries bytes [i * ChunkBytes, (i + 1) * ChunkBytes) of it, possibly none
+// when the message is shorter than its capacity. Counts the bytes on the wire.
+void Communicator::postSendChunks(
   RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity)
 {
   if (sendsBeforeFailure_ >= 0 && sendsBeforeFailure_-- == 0)
@@ -88,7 +95,6 @@ void Communicator::postSendUpTo(
     ++traffic_.messagesSent;
   }
   traffic_.bytesSent += bytes;
-  traffic_.payloadBytesSent += bytes;
 }
 
 uint8_t* RequestSet::stage(size_t bytes)
@@ -115,8 +121,8 @@ void Communicator::postCompressedSendUpTo(RequestSet& set, int destination, int 
   uint8_t* message = set.stage(compressor.capacity(capacity));
   const size_t length = compressor.compress(static_cast<const uint8_t*>(data), bytes, message);
   traffic_.codecSeconds += now() - start;
-  postSendUpTo(set, destination, tag, message, length, compressor.capacity(capacity));
-  traffic_.payloadBytesSent = traffic_.payloadBytesSent - length + bytes; // it counted the message
+  postSendChunks(set, destination, tag, message, length, compressor.capacity(capacity));
+  traffic_.payloadBytesSent += bytes;
 }
 
 int Communicator::postCompressedReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity,

@@ -123,6 +123,7 @@ public:
   static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
 
 private:
+  void postSendChunks(RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity);
   int startMessage(RequestSet& set, size_t chunks);
   bool completeRequest(RequestSet& set, size_t request, const MPI_Status& status);
   void clear(RequestSet& set);
