@@ -9,7 +9,8 @@ add_library(slic
   schedule/AssignmentPolicy.cxx
   schedule/Decomposition.cxx
   schedule/FrameScheduler.cxx
-  schedule/Schedule.cxx
+  schedule/RowSweep.cxx
+  schedule/ScheduleBuilder.cxx
   schedule/VisibilityOrder.cxx
   image/ActivePixels.cxx
   image/MessageCompression.cxx

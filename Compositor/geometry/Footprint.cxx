@@ -8,9 +8,9 @@ namespace slic
 {
 namespace
 {
-// static_cast<int32_t>(std::ceil(v)) and std::floor(v) for v within int32_t's range: truncate,
-// then step by one where that went the wrong way. Without SSE4.1, std::ceil and std::floor take
-// a general path: this made rasterising about a sixth faster.
+// Fast path for static_cast<int32_t>(std::ceil(v)) and std::floor(v), v within int32_t's range:
+// truncate, then step by one where that went the wrong way. Without SSE4.1 the library functions
+// take a general path (Benchmarks.md, "Schedule computation").
 int32_t ceilToInt(double v)
 {
   const int32_t truncated = static_cast<int32_t>(v);

@@ -7,12 +7,12 @@ namespace slic
 
 namespace
 {
-// Most spans have k <= 8 covers, and a 64-bit division per span took about a tenth of the host's
-// schedule. While key * Prime does not wrap, (key * Prime) mod k depends only on key mod k, hence
-// on key mod 840 = lcm(2..8): a division by a constant, which compiles to a multiplication.
+// Fast path for (key * Prime) % k with k <= 8, the cover counts of nearly every span
+// (Benchmarks.md, "Schedule computation"): while key * Prime does not wrap, the result depends
+// only on key mod 840 = lcm(2..8), so a table indexed by that residue replaces the division.
 constexpr uint64_t SmallChoices = 8;
 constexpr uint64_t SmallPeriod = 840;
-constexpr uint64_t NoWrapKey = ~uint64_t{ 0 } / PaperAssignment::Prime;
+constexpr uint64_t NoWrapKey = ~uint64_t{ 0 } / AssignmentPolicy::Prime;
 
 struct SmallIndexTable
 {
@@ -23,13 +23,14 @@ struct SmallIndexTable
     {
       for (uint64_t choices = 1; choices <= SmallChoices; ++choices)
       {
-        index[residue][choices] = static_cast<uint8_t>((residue * PaperAssignment::Prime) % choices);
+        index[residue][choices] = static_cast<uint8_t>((residue * AssignmentPolicy::Prime) % choices);
       }
     }
   }
 };
 constexpr SmallIndexTable SmallIndex;
 
+// The paper's index among `choices` candidates: ((x0 + y) * Prime) mod choices.
 uint64_t paperIndex(const Span& span, uint64_t choices)
 {
   const uint64_t key = static_cast<uint64_t>(span.x0) + static_cast<uint64_t>(span.y);
@@ -37,44 +38,20 @@ uint64_t paperIndex(const Span& span, uint64_t choices)
   {
     return SmallIndex.index[key % SmallPeriod][choices];
   }
-  return (key * PaperAssignment::Prime) % choices;
-}
-
-// The loop behind assignSpans. For a final Policy, assign() is called directly (and inlined)
-// rather than through the vtable.
-template <class Policy>
-void assignEach(const Policy& policy, Schedule& schedule, size_t first)
-{
-  for (size_t i = first; i < schedule.spans.size(); ++i)
-  {
-    Span& span = schedule.spans[i];
-    const int32_t* cover = schedule.cover(span);
-    span.compositor = span.coverCount == 1 ? cover[0] : policy.assign(span, cover);
-  }
+  return (key * AssignmentPolicy::Prime) % choices;
 }
 } // namespace
 
-void AssignmentPolicy::assignSpans(Schedule& schedule, size_t first) const
+int32_t AssignmentPolicy::assign(const Span& span, const int32_t* cover) const
 {
-  assignEach(*this, schedule, first);
-}
-
-int32_t PaperAssignment::assign(const Span& span, const int32_t* cover) const
-{
+  if (rule_ == AssignmentRule::HostAware)
+  {
+    return hostAwareChoice(span, cover);
+  }
   return cover[paperIndex(span, span.coverCount)];
 }
 
-void PaperAssignment::assignSpans(Schedule& schedule, size_t first) const
-{
-  assignEach(*this, schedule, first);
-}
-
-void HostAwareAssignment::assignSpans(Schedule& schedule, size_t first) const
-{
-  assignEach(*this, schedule, first);
-}
-
-int32_t HostAwareAssignment::assign(const Span& span, const int32_t* cover) const
+int32_t AssignmentPolicy::hostAwareChoice(const Span& span, const int32_t* cover) const
 {
   const int32_t* end = cover + span.coverCount;
   const int32_t* host = std::find(cover, end, host_);
@@ -89,6 +66,16 @@ int32_t HostAwareAssignment::assign(const Span& span, const int32_t* cover) cons
   // The paper's rule over the covers other than the host, skipping its place in the list.
   const uint64_t index = paperIndex(span, span.coverCount - 1);
   return cover[index + (index >= uint64_t(host - cover) ? 1 : 0)];
+}
+
+void AssignmentPolicy::assignSpans(Schedule& schedule, size_t first) const
+{
+  for (size_t i = first; i < schedule.spans.size(); ++i)
+  {
+    Span& span = schedule.spans[i];
+    const int32_t* cover = schedule.cover(span);
+    span.compositor = span.coverCount == 1 ? cover[0] : assign(span, cover);
+  }
 }
 
 } // namespace slic

@@ -4,7 +4,7 @@
 #include "geometry/Box.h"
 #include "geometry/Footprint.h"
 #include "geometry/Projection.h"
-#include "schedule/Schedule.h"
+#include "schedule/ScheduleBuilder.h"
 
 #include <Eigen/Core>
 
@@ -26,6 +26,7 @@ struct ViewGeometry
 class FrameScheduler
 {
 public:
+  explicit FrameScheduler(ScheduleBuilder::Sweep sweep = ScheduleBuilder::Sweep::Fast) : builder_(sweep) {}
   void compute(const std::vector<Box>& bounds, const ViewGeometry& view, int32_t rank, bool wholeFrame,
     const AssignmentPolicy& policy);
 

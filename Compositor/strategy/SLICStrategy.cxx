@@ -171,10 +171,7 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const FrameDescription& d = frame.description;
   const int me = communicator().rank();
   const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
-  const PaperAssignment paper;
-  const HostAwareAssignment hostAware(d.hostRank);
-  const AssignmentPolicy& policy =
-    options_.assignment == AssignmentRule::HostAware ? static_cast<const AssignmentPolicy&>(hostAware) : paper;
+  const AssignmentPolicy policy(options_.assignment, d.hostRank);
   codec_ = RangeCodec(frame.layout, options_.activePixels);
   if (compressor_.compression() != frameCompression())
   {

@@ -2,6 +2,7 @@
 // The one interface every compositing algorithm implements, after IceT's single-image strategies:
 // given the frame description and this rank's image, leave the final image on the host and
 // report what it cost. Strategies keep their scratch buffers across frames.
+#include "schedule/AssignmentPolicy.h"
 #include "strategy/CompressionChoice.h"
 #include "strategy/FrameAgreement.h"
 #include "strategy/Statistics.h"
@@ -12,12 +13,6 @@
 
 namespace slic
 {
-
-enum class AssignmentRule
-{
-  Paper,     // cover[((x0 + y) * P) mod k]
-  HostAware, // the host keeps overlap spans when that saves bytes without costing ingress
-};
 
 struct StrategyOptions
 {

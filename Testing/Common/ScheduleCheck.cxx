@@ -4,7 +4,7 @@
 #include "geometry/Projection.h"
 #include "schedule/AssignmentPolicy.h"
 #include "schedule/FrameScheduler.h"
-#include "schedule/Schedule.h"
+#include "schedule/ScheduleBuilder.h"
 
 #include <algorithm>
 #include <sstream>
@@ -236,7 +236,7 @@ std::string spansMatchFootprints(const RandomCase& c, const std::vector<Footprin
 // host's spans that it covers, identical to the pixel and the same compositor.
 std::string localSchedulesAgree(const RandomCase& c, const Schedule& full, const std::string& what)
 {
-  const PaperAssignment policy;
+  const AssignmentPolicy policy = AssignmentPolicy::paper();
   FrameScheduler scheduler;
   const ViewGeometry view{ c.width, c.height, c.viewProjection, c.margin };
   for (int32_t rank = 0; rank < int32_t(c.boxes.size()); ++rank)
@@ -276,6 +276,25 @@ std::string localSchedulesAgree(const RandomCase& c, const Schedule& full, const
 
 } // namespace
 
+std::string sameSchedule(const Schedule& expected, const Schedule& actual)
+{
+  if (expected.spans.size() != actual.spans.size() || expected.coverRanks != actual.coverRanks)
+  {
+    return "span counts or cover sets differ";
+  }
+  for (size_t i = 0; i < expected.spans.size(); ++i)
+  {
+    const Span& a = expected.spans[i];
+    const Span& b = actual.spans[i];
+    if (a.y != b.y || a.x0 != b.x0 || a.x1 != b.x1 || a.coverBegin != b.coverBegin || a.coverCount != b.coverCount ||
+      a.compositor != b.compositor)
+    {
+      return "span " + std::to_string(i) + " on row " + std::to_string(a.y) + " differs";
+    }
+  }
+  return "";
+}
+
 std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tally)
 {
   const std::string what = describe(c, index);
@@ -294,11 +313,19 @@ std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tal
   }
   Schedule full;
   ScheduleBuilder builder;
-  builder.build(footprints, ScheduleBuilder::AllRanks, PaperAssignment(), full);
+  builder.build(footprints, ScheduleBuilder::AllRanks, AssignmentPolicy::paper(), full);
   problem = spansMatchFootprints(c, footprints, full, what, tally);
   if (!problem.empty())
   {
     return problem;
+  }
+  Schedule readable;
+  ScheduleBuilder(ScheduleBuilder::Sweep::Readable)
+    .build(footprints, ScheduleBuilder::AllRanks, AssignmentPolicy::paper(), readable);
+  problem = sameSchedule(readable, full);
+  if (!problem.empty())
+  {
+    return what + ": the readable and fast sweeps differ: " + problem;
   }
   problem = localSchedulesAgree(c, full, what);
   tally.cases += problem.empty();

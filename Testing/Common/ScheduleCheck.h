@@ -4,6 +4,7 @@
 // conversion; pixels whose ray grazes a box within a tolerance may go either way. Used by the
 // unit tests and the schedule fuzzer.
 #include "RandomCases.h"
+#include "schedule/Schedule.h"
 
 #include <cstdint>
 #include <string>
@@ -21,7 +22,12 @@ struct ScheduleTally
 };
 
 // Checks the footprints against the brute force, each span's cover set against the footprints,
-// and every rank's own schedule against the host's. Returns what is wrong, or "" when all agree.
+// the readable sweep's schedule against the fast one's, and every rank's own schedule against
+// the host's. Returns what is wrong, or "" when all agree.
 std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tally);
+
+// "" when the two schedules are the same, span for span and cover set for cover set; else where
+// they first differ.
+std::string sameSchedule(const Schedule& expected, const Schedule& actual);
 
 } // namespace slic::testing

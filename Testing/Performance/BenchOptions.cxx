@@ -54,7 +54,7 @@ const char* usage()
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--frame-csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
-         "                           [--data DIR] [--csv PATH] [--picture PNG]\n";
+         "                           [--data DIR] [--csv PATH] [--picture PNG] [--sweep fast|readable]\n";
 }
 
 std::string volumePath(const BenchOptions& options)
@@ -189,6 +189,11 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     else if (flag == "--picture")
     {
       options.picturePath = value;
+    }
+    else if (flag == "--sweep")
+    {
+      ok = value == "fast" || value == "readable";
+      options.readableSweep = value == "readable";
     }
     else if (flag == "--frame-csv")
     {

@@ -35,6 +35,7 @@ struct BenchOptions
   std::string frameCsvPath; // one row per frame, each checked against the reference
   std::string pngDirectory;
   std::string picturePath; // slic-schedule-bench: the first view's schedule as a PNG (--picture)
+  bool readableSweep = false; // slic-schedule-bench: time the readable row sweep (--sweep readable)
   std::string imageCache; // directory of pre-rendered views (ImageCache.h); empty: render each run
   bool prerender = false; // only fill imageCache, composite nothing
 };

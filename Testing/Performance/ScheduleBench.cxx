@@ -37,7 +37,7 @@ double median(std::vector<double> values)
 double secondsToSchedule(FrameScheduler& scheduler, const std::vector<Box>& bounds, const ViewGeometry& view, int rank,
   bool wholeFrame)
 {
-  const PaperAssignment policy;
+  const AssignmentPolicy policy = AssignmentPolicy::paper();
   double best = 1e30;
   for (int repeat = 0; repeat < 5; ++repeat)
   {
@@ -152,7 +152,7 @@ int main(int argc, char** argv)
   }
   const std::vector<Box>& bounds = geometry.blocks;
   const auto directions = testing::sphereDirections(options.views);
-  FrameScheduler scheduler;
+  FrameScheduler scheduler(options.readableSweep ? ScheduleBuilder::Sweep::Readable : ScheduleBuilder::Sweep::Fast);
   std::vector<double> hostTimes, worstRankTimes, meanRankTimes, spans, maxSpans;
   std::vector<std::vector<double>> perRank(options.blocks);
   for (int v = 0; v < options.views; ++v)

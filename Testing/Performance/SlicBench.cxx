@@ -342,7 +342,7 @@ int run(Communicator& comm, const BenchOptions& options)
     if (isHost)
     {
       boundsScheduler.compute(frame.bounds, { frame.width, frame.height, frame.viewProjection, frame.marginPixels },
-        Host, true, PaperAssignment());
+        Host, true, AssignmentPolicy::paper());
       bounds = lowerBounds(boundsScheduler.footprints(), frame.height, Host, pixelBytes);
     }
     for (size_t a = 0; a < strategies.size(); ++a)

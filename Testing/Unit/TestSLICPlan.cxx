@@ -32,8 +32,8 @@ void planEveryRank(const RandomCase& c, int host, bool hostAware, const RangeCod
 {
   const int ranks = int(c.boxes.size());
   const ViewGeometry view{ c.width, c.height, c.viewProjection, c.margin };
-  const PaperAssignment paper;
-  const HostAwareAssignment aware(host);
+  const AssignmentPolicy paper = AssignmentPolicy::paper();
+  const AssignmentPolicy aware = AssignmentPolicy::hostAware(host);
   frame.host = host;
   frame.orderPosition.resize(size_t(ranks));
   std::iota(frame.orderPosition.begin(), frame.orderPosition.end(), 0);
@@ -43,7 +43,7 @@ void planEveryRank(const RandomCase& c, int host, bool hostAware, const RangeCod
   for (int rank = 0; rank < ranks; ++rank)
   {
     frame.schedulers[rank].compute(c.boxes, view, rank, rank == host,
-      hostAware ? static_cast<const AssignmentPolicy&>(aware) : paper);
+      hostAware ? aware : paper);
     planSLICExchange(frame.schedulers[rank].schedule(), rank, host, ranks, codec, frame.orderPosition,
       frame.plans[rank]);
   }

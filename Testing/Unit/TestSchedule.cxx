@@ -3,7 +3,7 @@
 #include "ScheduleCheck.h"
 #include "geometry/Projection.h"
 #include "schedule/AssignmentPolicy.h"
-#include "schedule/Schedule.h"
+#include "schedule/ScheduleBuilder.h"
 
 #include <gtest/gtest.h>
 
@@ -17,117 +17,28 @@ using namespace slic::testing;
 
 namespace
 {
-// The schedule builder as it was before it kept events from row to row: every row's events
-// sorted afresh, the cover set a sorted vector, one policy call per span. The reference that the
-// incremental builder must match exactly.
-void referenceBuild(const std::vector<Footprint>& footprints, int32_t localRank, const AssignmentPolicy& policy,
-  Schedule& schedule)
-{
-  schedule.clear();
-  struct Event
-  {
-    int32_t x, rank;
-    bool start;
-    bool operator<(const Event& o) const
-    {
-      return x != o.x ? x < o.x : rank != o.rank ? rank < o.rank : start < o.start;
-    }
-  };
-  int32_t rowsEnd = 0;
-  for (const Footprint& footprint : footprints)
-  {
-    rowsEnd = std::max(rowsEnd, footprint.rows().end);
-  }
-  for (int32_t y = 0; y < rowsEnd; ++y)
-  {
-    RowInterval window{ std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max() };
-    if (localRank != ScheduleBuilder::AllRanks)
-    {
-      window = footprints[localRank].row(y);
-      if (window.isEmpty())
-      {
-        continue;
-      }
-    }
-    std::vector<Event> events;
-    for (int32_t rank = 0; rank < int32_t(footprints.size()); ++rank)
-    {
-      const RowInterval row = footprints[rank].row(y);
-      const int32_t x0 = std::max(row.x0, window.x0), x1 = std::min(row.x1, window.x1);
-      if (x0 < x1)
-      {
-        events.push_back({ x0, rank, true });
-        events.push_back({ x1, rank, false });
-      }
-    }
-    std::sort(events.begin(), events.end());
-    std::vector<int32_t> active;
-    for (size_t next = 0; next < events.size();)
-    {
-      const int32_t x = events[next].x;
-      for (; next < events.size() && events[next].x == x; ++next)
-      {
-        const auto place = std::lower_bound(active.begin(), active.end(), events[next].rank);
-        events[next].start ? (void)active.insert(place, events[next].rank) : (void)active.erase(place);
-      }
-      if (active.empty() || next == events.size())
-      {
-        continue;
-      }
-      Span span;
-      span.y = y;
-      span.x0 = x;
-      span.x1 = events[next].x;
-      span.coverBegin = uint32_t(schedule.coverRanks.size());
-      span.coverCount = uint32_t(active.size());
-      schedule.coverRanks.insert(schedule.coverRanks.end(), active.begin(), active.end());
-      span.compositor = span.coverCount == 1 ? active[0] : policy.assign(span, active.data());
-      schedule.spans.push_back(span);
-    }
-  }
-}
-
-std::string sameSchedule(const Schedule& expected, const Schedule& actual)
-{
-  if (expected.spans.size() != actual.spans.size() || expected.coverRanks != actual.coverRanks)
-  {
-    return "span counts or cover sets differ";
-  }
-  for (size_t i = 0; i < expected.spans.size(); ++i)
-  {
-    const Span& a = expected.spans[i];
-    const Span& b = actual.spans[i];
-    if (a.y != b.y || a.x0 != b.x0 || a.x1 != b.x1 || a.coverBegin != b.coverBegin || a.coverCount != b.coverCount ||
-      a.compositor != b.compositor)
-    {
-      return "span " + std::to_string(i) + " on row " + std::to_string(a.y) + " differs";
-    }
-  }
-  return "";
-}
-
-// Every rank's schedule and the host's, from one builder reused throughout (as in a run), against
-// the reference, under both policies.
-void expectBuilderMatchesReference(const std::vector<Footprint>& footprints, ScheduleBuilder& builder,
+// Every rank's schedule and the host's, from one fast builder reused throughout (as in a run),
+// against the readable sweep's, under both policies.
+void expectFastSweepMatchesReadable(const std::vector<Footprint>& footprints, ScheduleBuilder& builder,
   const std::string& what)
 {
-  const PaperAssignment paper;
-  const HostAwareAssignment hostAware(int32_t(footprints.size()) / 2);
+  ScheduleBuilder readable(ScheduleBuilder::Sweep::Readable);
+  const AssignmentPolicy paper = AssignmentPolicy::paper();
+  const AssignmentPolicy hostAware = AssignmentPolicy::hostAware(int32_t(footprints.size()) / 2);
   Schedule expected, actual;
-  for (const AssignmentPolicy* policy : { static_cast<const AssignmentPolicy*>(&paper),
-         static_cast<const AssignmentPolicy*>(&hostAware) })
+  for (const AssignmentPolicy& policy : { paper, hostAware })
   {
     for (int32_t rank = ScheduleBuilder::AllRanks; rank < int32_t(footprints.size()); ++rank)
     {
-      referenceBuild(footprints, rank, *policy, expected);
-      builder.build(footprints, rank, *policy, actual);
+      readable.build(footprints, rank, policy, expected);
+      builder.build(footprints, rank, policy, actual);
       ASSERT_EQ(sameSchedule(expected, actual), "") << what << ", rank " << rank;
     }
   }
 }
 } // namespace
 
-TEST(Schedule, IncrementalBuilderEqualsTheSortingReferenceOnRandomCases)
+TEST(Schedule, FastSweepEqualsTheReadableSweepOnRandomCases)
 {
   RandomCaseGenerator generator(6);
   ScheduleBuilder builder;
@@ -140,13 +51,13 @@ TEST(Schedule, IncrementalBuilderEqualsTheSortingReferenceOnRandomCases)
       footprints[rank].rasterize(projectBox(c.boxes[rank], c.viewProjection, c.width, c.height), c.width,
         c.height, c.margin, { 0, c.height });
     }
-    expectBuilderMatchesReference(footprints, builder, "case " + std::to_string(index) + " (" + c.camera + ")");
+    expectFastSweepMatchesReadable(footprints, builder, "case " + std::to_string(index) + " (" + c.camera + ")");
   }
 }
 
 // Many ranks (several bit words, cover sets past the fixed-size path), crossing edges (events that
 // reorder from row to row) and gaps (footprints with empty rows inside their range).
-TEST(Schedule, IncrementalBuilderEqualsTheSortingReferenceWithManyOverlappingRanks)
+TEST(Schedule, FastSweepEqualsTheReadableSweepWithManyOverlappingRanks)
 {
   std::mt19937 random(9);
   ScheduleBuilder builder;
@@ -168,7 +79,7 @@ TEST(Schedule, IncrementalBuilderEqualsTheSortingReferenceWithManyOverlappingRan
       }
       footprints[rank].rasterize(convexHull(points), width, height, trial % 3 == 0 ? 1 : 0, { 0, height });
     }
-    expectBuilderMatchesReference(footprints, builder, "trial " + std::to_string(trial));
+    expectFastSweepMatchesReadable(footprints, builder, "trial " + std::to_string(trial));
   }
 }
 
@@ -183,7 +94,7 @@ TEST(Schedule, PaperRuleMatchesItsFormulaForEveryCoverCountAndKey)
   {
     cover[i] = int32_t(3 * i + 1);
   }
-  const PaperAssignment policy;
+  const AssignmentPolicy policy = AssignmentPolicy::paper();
   for (int trial = 0; trial < 200000; ++trial)
   {
     Span span;
@@ -191,7 +102,7 @@ TEST(Schedule, PaperRuleMatchesItsFormulaForEveryCoverCountAndKey)
     span.x0 = trial % 4 == 0 ? anyInt(random) : pixel(random);
     span.y = trial % 4 == 0 ? anyInt(random) : pixel(random);
     const uint64_t key = uint64_t(span.x0) + uint64_t(span.y);
-    const int32_t expected = cover[(key * PaperAssignment::Prime) % span.coverCount];
+    const int32_t expected = cover[(key * AssignmentPolicy::Prime) % span.coverCount];
     ASSERT_EQ(policy.assign(span, cover.data()), expected) << span.x0 << " " << span.y << " " << span.coverCount;
   }
 }
@@ -244,7 +155,7 @@ TEST(Schedule, LargeAndDegenerateViewports)
 
 TEST(Schedule, PaperRuleAssignsWithinTheCoverSet)
 {
-  const PaperAssignment policy;
+  const AssignmentPolicy policy = AssignmentPolicy::paper();
   const int32_t cover[] = { 3, 7, 9 };
   Span span;
   span.coverCount = 3;
@@ -265,8 +176,8 @@ TEST(Schedule, PaperRuleAssignsWithinTheCoverSet)
 TEST(Schedule, HostAwareRuleLowersTotalBytesOnlyWithoutRaisingHostIngress)
 {
   const int32_t host = 4;
-  const HostAwareAssignment policy(host);
-  const PaperAssignment paper;
+  const AssignmentPolicy policy = AssignmentPolicy::hostAware(host);
+  const AssignmentPolicy paper = AssignmentPolicy::paper();
   const std::vector<std::vector<int32_t>> covers = { { 1, 4 }, { 4, 9 }, { 2, 3 }, { 0, 4, 5 }, { 1, 2, 4, 8 },
     { 3, 5, 7 }, { 4, 5, 6, 7, 8, 9, 10 } };
   int hostChoices = 0;

@@ -1,0 +1,69 @@
+#pragma once
+// One row of the schedule: the spans that the footprints' intervals cut the row into.
+//
+// On row y each footprint is one interval [x0, x1). Cut the row at every interval's ends: between
+// two consecutive ends the set of ranks covering the row does not change, so each piece that
+// some rank covers is one span, its cover set those ranks (sorted), its class their count k.
+//
+// ReadableRowSweep is that algorithm as written. FastRowSweep is the fast path that replaces it
+// in the schedule, giving the same spans and cover sets bit for bit (TestSchedule, FuzzSchedule).
+#include "geometry/Footprint.h"
+#include "schedule/Schedule.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace slic
+{
+
+class ReadableRowSweep
+{
+public:
+  // Appends row y's spans, and their cover sets, within window; leaves their compositors unset.
+  void appendSpans(const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule);
+
+private:
+  struct End
+  {
+    int32_t x;
+    int32_t rank;
+    bool starts;
+    bool operator<(const End& other) const { return x < other.x; }
+  };
+  std::vector<End> ends_;     // scratch, reused
+  std::vector<int32_t> cover_; // the ranks covering the row at the sweep's column, sorted
+};
+
+// Fast path for ReadableRowSweep, with four changes, each labelled where it is made:
+// - a row starts from the previous row's ends in their order, which an insertion sort repairs in
+//   near-linear time (neighbouring rows cross nearly the same edges at nearly the same columns),
+//   instead of gathering and sorting every rank's ends;
+// - an end is one 64-bit word (column, rank, start), so sorting compares integers;
+// - the cover set is a bitmask, sorted for free, instead of a sorted vector;
+// - a cover set of up to 8 ranks is written in a fixed number of steps.
+// The measurements behind each are in Benchmarks.md, "Schedule computation".
+class FastRowSweep
+{
+public:
+  void start(const std::vector<Footprint>& footprints);
+  // As ReadableRowSweep::appendSpans; rows must come in increasing order after start().
+  void appendSpans(const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule);
+
+private:
+  void refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
+  void sortEnds();
+  template <bool OneWord>
+  void sweep(int32_t y, Schedule& schedule);
+  int32_t* coverRoom(uint32_t coverCount);
+  void appendSpan(int32_t y, int32_t x0, int32_t x1, uint32_t coverCount, Schedule& schedule);
+
+  std::vector<uint64_t> ends_;       // packed; carried from row to row
+  std::vector<int32_t> arrivals_;    // ranks with a footprint, by first row
+  size_t nextArrival_ = 0;           // arrivals_[nextArrival_..] have not begun yet
+  std::vector<int32_t> waiting_;     // ranks whose rows have begun that have no ends on this row
+  std::vector<uint64_t> activeBits_; // the cover set, one bit per rank, past 64 ranks
+  std::vector<int32_t> rowCovers_;   // this row's cover sets, with room to spare
+  size_t rowCoverCount_ = 0;
+};
+
+} // namespace slic
