@@ -23,4 +23,6 @@ add_subdirectory(Downstream)
 if(SLIC_ENABLE_VTK)
   add_subdirectory(Render)
   add_subdirectory(ParaView)
+  # The examples' tests, registered beside the examples (the helpers above are set here).
+  add_subdirectory(${PROJECT_SOURCE_DIR}/Documentation/Examples ${CMAKE_BINARY_DIR}/Documentation/Examples)
 endif()

@@ -79,8 +79,17 @@ if(SLIC_ENABLE_VTK)
     PASS_REGULAR_EXPRESSION "counts the spans slic-bench schedules"
     ENVIRONMENT "${SLIC_MPIEXEC_PREFLAGS_ENVIRONMENT}" SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
 endif()
-# The alpha-beta model of the paper's cluster against hand-computed predictions.
-add_test(NAME python.cluster_model
-  COMMAND /usr/bin/python3 -B -m unittest -v test_cluster_model
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(python.cluster_model PROPERTIES LABELS python TIMEOUT 60)
+if(SLIC_ENABLE_VTK)
+  # slic-bench on the real volumes must at least run: tiny smoke runs, not timed.
+  foreach(scene ct mri)
+    add_test(NAME render.slic-bench.${scene}.smoke
+      COMMAND ${SLIC_NEEDS_DISPLAY} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
+              $<TARGET_FILE:slic-bench> --scene ${scene} --algorithm slic,direct-send,binary-swap,radix-k --rle both
+              --size 96x64 --views 2 --frames 1 --data ${CMAKE_BINARY_DIR}/Data)
+    set_tests_properties(render.slic-bench.${scene}.smoke PROPERTIES LABELS render TIMEOUT 300 PROCESSORS 2
+      FAIL_REGULAR_EXPRESSION "error:" SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
+  endforeach()
+endif()
+
+# The emulated cluster and the studies run on it (root only), and the cluster model.
+add_subdirectory(Cluster)

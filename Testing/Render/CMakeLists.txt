@@ -1,12 +1,12 @@
-# Render regressions (label render) and the Python example (label python), all through
+# Render regressions (label render) and the Python package's checks (label python), all through
 # /usr/bin/python3 with the build's `slic` package, under the X server ./slic test starts; those
-# that render skip without one (SLIC_NEEDS_DISPLAY).
+# that render skip without one (SLIC_NEEDS_DISPLAY). image_difference.py also checks the example
+# Documentation/Examples/parallel_volume.py, whose tests are registered beside it.
 set(python /usr/bin/python3)
 set(python_path "PYTHONPATH=${CMAKE_BINARY_DIR}/${SLIC_PYTHON_DESTINATION}")
 set(needs_display ${SLIC_NEEDS_DISPLAY})
 set(skip SKIP_RETURN_CODE ${SLIC_SKIPPED_WITHOUT_DISPLAY})
 set(baselines ${PROJECT_SOURCE_DIR}/Data/Baseline)
-set(example ${PROJECT_SOURCE_DIR}/Documentation/Examples/parallel_volume.py)
 
 foreach(ranks 2 3 4 8)
   add_test(NAME render.ParallelVolume.np${ranks}
@@ -72,27 +72,3 @@ set(prefix ${CMAKE_BINARY_DIR}/Testing/install-prefix)
 add_test(NAME python.install
   COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${prefix}' > /dev/null && PYTHONPATH='${prefix}/${SLIC_PYTHON_DESTINATION}' ${python} -c \"import slic; assert slic.__file__.startswith('${prefix}'), slic.__file__; print('installed', slic.vtkRadixKCompositer().GetAlgorithm())\"")
 set_tests_properties(python.install PROPERTIES LABELS python PASS_REGULAR_EXPRESSION "installed radix-k")
-
-# Every compositer against one baseline; compression is lossless, so the same baseline with it.
-foreach(variant "slic;slic;--frames 1" "direct-send;direct-send;--frames 1" "binary-swap;binary-swap;--frames 1"
-                "radix-k;radix-k;--frames 1" "slic+rle+lz4;slic;--rle --compression lz4"
-                "direct-send+zstd;direct-send;--compression zstd" "slic+auto;slic;--compression auto --frames 4")
-  list(GET variant 0 name)
-  list(GET variant 1 algorithm)
-  list(GET variant 2 flags)
-  set(image ${CMAKE_BINARY_DIR}/Testing/parallel_volume-${name}.png)
-  add_test(NAME python.parallel_volume.${name}
-    COMMAND ${needs_display} sh -c "rm -f '${image}' && '${MPIEXEC_EXECUTABLE}' -n 4 ${SLIC_MPIEXEC_PREFLAGS_WORDS} ${python} '${example}' --algorithm ${algorithm} ${flags} --size 256x256 --data '${CMAKE_BINARY_DIR}/Data' --output '${image}' && ${python} '${CMAKE_CURRENT_SOURCE_DIR}/image_difference.py' '${image}' '${baselines}/ct-np4-view0.png'")
-  set_tests_properties(python.parallel_volume.${name} PROPERTIES LABELS python TIMEOUT 600 PROCESSORS 2
-    ENVIRONMENT "${python_path}" FAIL_REGULAR_EXPRESSION "error:" ${skip})
-endforeach()
-
-# slic-bench on the real volumes must at least run: tiny smoke runs, not timed.
-foreach(scene ct mri)
-  add_test(NAME render.slic-bench.${scene}.smoke
-    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
-            $<TARGET_FILE:slic-bench> --scene ${scene} --algorithm slic,direct-send,binary-swap,radix-k --rle both
-            --size 96x64 --views 2 --frames 1 --data ${CMAKE_BINARY_DIR}/Data)
-  set_tests_properties(render.slic-bench.${scene}.smoke PROPERTIES LABELS render TIMEOUT 300 PROCESSORS 2
-    FAIL_REGULAR_EXPRESSION "error:" ${skip})
-endforeach()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's study on the emulated 100 Mbit/s cluster (Testing/Performance/netemu): SLIC, direct
+# The paper's study on the emulated 100 Mbit/s cluster (netemu, beside this script): SLIC, direct
 # send and binary swap, each with and without active-pixel encoding, and IceT's strategies, for
 # several node counts and image sizes. Writes one CSV per (nodes, size) under OUT and the figures
 # (paper_figures.py). Root only (network namespaces). Progress is printed as it goes, a line per

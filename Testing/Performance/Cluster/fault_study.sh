@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Faults on the emulated 100 Mbit/s cluster (Testing/Performance/netemu): SLIC, dense and encoded,
+# Faults on the emulated 100 Mbit/s cluster (netemu, beside this script): SLIC, dense and encoded,
 # and IceT's tree on the CT, with every frame checked against the reference (slic-bench
 # --frame-csv), once on healthy links and once per fault:
 #

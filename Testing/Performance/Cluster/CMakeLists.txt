@@ -1,0 +1,5 @@
+# The alpha-beta model of the paper's cluster against hand-computed predictions.
+add_test(NAME python.cluster_model
+  COMMAND /usr/bin/python3 -B -m unittest -v test_cluster_model
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.cluster_model PROPERTIES LABELS python TIMEOUT 60)
