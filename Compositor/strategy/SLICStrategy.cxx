@@ -62,6 +62,35 @@ uint64_t countNearerThanFar(const float* depth, int64_t begin, int64_t end)
   return count;
 }
 
+// The background wherever the schedule has no span. The host writes every span's pixels itself
+// (a copy or a first blend), so clearing the whole image first wrote those twice.
+void clearOutsideSpans(const ImageView& result, const Schedule& schedule, bool depth)
+{
+  const size_t colorBytes = colorBytesPerPixel(result.format);
+  const auto clear = [&](int32_t y, int32_t x0, int32_t x1)
+  {
+    if (x0 < x1)
+    {
+      std::memset(result.colorAt(x0, y), 0, size_t(x1 - x0) * colorBytes);
+      if (depth)
+      {
+        std::fill(result.depthAt(x0, y), result.depthAt(x1, y), 1.0f);
+      }
+    }
+  };
+  size_t next = 0;
+  for (int32_t y = 0; y < result.height; ++y)
+  {
+    int32_t x = 0;
+    for (; next < schedule.spans.size() && schedule.spans[next].y == y; ++next)
+    {
+      clear(y, x, schedule.spans[next].x0);
+      x = schedule.spans[next].x1;
+    }
+    clear(y, x, result.width);
+  }
+}
+
 // A received slice that did not decode is recorded and skipped: every message still completes,
 // and the statistics' collective tells every rank.
 void recordDecode(const uint8_t* end, Statistics& statistics)
@@ -107,7 +136,7 @@ void SLICStrategy::compositeFrame(
   postPieces(Payload::Packed);
   if (isHost)
   {
-    clearToBackground(result, frame.description.mode);
+    clearOutsideSpans(result, schedule(), frame.layout.hasDepth());
   }
   receivePiecesAndBlend(frame, local, result, statistics);
   postResult(frame, Payload::Packed);

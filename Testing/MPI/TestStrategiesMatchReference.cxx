@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 using namespace slic;
@@ -39,6 +41,16 @@ bool anyVisible(const ConstImageView& image)
   return false;
 }
 
+// A result image full of what no strategy writes, so that a pixel a strategy leaves unwritten
+// shows: the contract is that the host's result receives the whole final image.
+void poison(const ImageView& image)
+{
+  std::memset(image.color, 0x5a, image.colorBytes);
+  if (image.depth)
+  {
+    std::fill(image.depth, image.depth + image.depthCount, 0.375f);
+  }
+}
 
 // RGBA8 channels that differ by more than one level.
 double fractionBeyondOneLevel(const ConstImageView& a, const ConstImageView& b)
@@ -134,6 +146,7 @@ TEST(Strategies, MatchTheSerialReference)
           }
           for (Candidate& candidate : candidates)
           {
+            poison(scene.result.view());
             candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
             if (comm.rank() == host)
             {
@@ -160,6 +173,7 @@ TEST(Strategies, RepeatedFramesOfChangingSizeReuseBuffersCorrectly)
     reference->composite(scene.frame, scene.local.view(), expected.view());
     for (Candidate& candidate : candidates)
     {
+      poison(scene.result.view());
       candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
       if (comm.rank() == 0)
       {
