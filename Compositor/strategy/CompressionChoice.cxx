@@ -43,8 +43,7 @@ Compression CompressionChoice::forNextFrame() const
 
 double CompressionChoice::estimatedSeconds(Compression codec) const
 {
-  const Measured& m = measured_[indexOf(codec)];
-  return payloadBytes_ * (linkSecondsPerByte_ * m.wirePerPayload + m.secondsPerPayload);
+  return payloadBytes_ * measured_[indexOf(codec)].secondsPerPayload;
 }
 
 void CompressionChoice::learn(Compression used, const FrameSummary& summary)
@@ -54,16 +53,14 @@ void CompressionChoice::learn(Compression used, const FrameSummary& summary)
   {
     return;
   }
+  // The whole of it, waits included: a model that took the wait for slower peers as wire time
+  // (seconds per wire byte, applied to each codec's ratio) chose LZ4 on shared memory, where it
+  // does not pay (Benchmarks.md, "Message compression").
   const double payload = double(summary.payloadBytesSentTotal);
-  const double wire = double(summary.bytesSentTotal);
-  // The slowest rank's time on the wire: its exchange and collect, less its codec's share.
   const double moving = summary.maxSeconds.exchange + summary.maxSeconds.collect;
-  const double onTheWire = std::max(moving - summary.codecSecondsMaxRank, 0.0);
   Measured& m = measured_[indexOf(used)];
   m.seen = true;
-  m.wirePerPayload = wire / payload;
-  m.secondsPerPayload = summary.codecSecondsMaxRank / payload;
-  linkSecondsPerByte_ = onTheWire / wire;
+  m.secondsPerPayload = moving / payload;
   payloadBytes_ = payload;
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 // Which codec a frame's messages use. A fixed option is used as it is. Auto compresses when it pays
 // on the link the frames actually ran on: from the summaries of earlier frames, which are the same
-// on every rank, it estimates each codec's frame time as
-//     link seconds per wire byte x (the codec's wire bytes per payload byte) x payload bytes
-//   + the codec's seconds per payload byte x payload bytes
-// and takes the smallest, so every rank makes the same choice with no message of its own.
+// on every rank, it knows what each codec's frames took to move their bytes (the slowest rank's
+// exchange and collect, codec time and every wait included) per payload byte, estimates the next
+// frame's time with each codec as that times the last frame's payload, and takes the smallest, so
+// every rank makes the same choice with no message of its own.
 #include "image/MessageCompression.h"
 #include "strategy/Statistics.h"
 
@@ -31,15 +31,13 @@ private:
   struct Measured
   {
     bool seen = false;
-    double wirePerPayload = 1.0;     // bytes on the wire per payload byte
-    double secondsPerPayload = 0.0;  // the codec's time per payload byte, on the slowest rank
+    double secondsPerPayload = 0.0; // moving a frame's messages, per payload byte
   };
   static int indexOf(Compression codec) { return int(codec); }
   double estimatedSeconds(Compression codec) const;
 
   Compression option_;
   std::array<Measured, 3> measured_{}; // Off, LZ4, Zstd
-  double linkSecondsPerByte_ = 0.0;    // from the last frame: transfer time per wire byte
   double payloadBytes_ = 0.0;          // the last frame's, over every rank
   int frames_ = 0;
 };

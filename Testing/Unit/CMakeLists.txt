@@ -1,6 +1,7 @@
 set(unit_tests
   TestActivePixels
   TestBlend
+  TestCompressionChoice
   TestGeometry
   TestMessageCompression
   TestSLICPlan
