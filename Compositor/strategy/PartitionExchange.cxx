@@ -218,13 +218,23 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
   sendBuffer_.resize(sendOffset_[members]);
   receiveBuffer_.resize(receiveCapacity * members);
   received_.assign(members, 0);
+  // A member whose piece needs no message (this rank, or an empty piece) has arrived already.
+  arrived_.assign(members, 0);
+  arrived_[mine] = 1;
+  memberOfMessage_.clear();
   const double start = comm.now();
   for (size_t m = progress_.receivesPosted; m < members; ++m)
   {
     if (m != mine && receiveCapacity > 0)
     {
-      comm.postCompressedReceiveUpTo(receives_, round.members[m], tag, receiveBuffer_.data() + m * receiveCapacity,
-        receiveCapacity, &received_[m], compressor_);
+      const int message = comm.postCompressedReceiveUpTo(receives_, round.members[m], tag,
+        receiveBuffer_.data() + m * receiveCapacity, receiveCapacity, &received_[m], compressor_);
+      memberOfMessage_.resize(size_t(message) + 1);
+      memberOfMessage_[size_t(message)] = m;
+    }
+    else
+    {
+      arrived_[m] = 1;
     }
     progress_.receivesPosted = m + 1;
   }
@@ -252,29 +262,43 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
       cursor = dense.pack(source, range, cursor);
     }
   }
-  comm.waitAll(receives_);
-  const double received = comm.now();
-  statistics.seconds.exchange += received - start;
-
+  // Blend on arrival: front to back, each member's piece as soon as it and every piece in front
+  // of it are in, while the rest travel. The order of blending is that of waiting for them all,
+  // so the bits are too.
   const ImageView to = working_.view();
-  for (size_t m = 0; m < members; ++m)
+  size_t blendedMembers = 0;
+  double blendSeconds = 0.0;
+  const auto blendArrived = [&]
   {
-    if (m != mine)
+    const double blendStart = comm.now();
+    for (; blendedMembers < members && arrived_[blendedMembers]; ++blendedMembers)
     {
-      const uint8_t* wire = receiveBuffer_.data() + m * receiveCapacity;
-      accumulateWire(codec_, wire, wire + received_[m], myPiece, to, m == 0, statistics);
+      const size_t m = blendedMembers;
+      if (m != mine)
+      {
+        const uint8_t* wire = receiveBuffer_.data() + m * receiveCapacity;
+        accumulateWire(codec_, wire, wire + received_[m], myPiece, to, m == 0, statistics);
+      }
+      else if (inWorking_)
+      {
+        accumulateWire(dense, ownPiece_.data(), ownPiece_.data() + ownPiece_.size(), myPiece, to, m == 0, statistics);
+      }
+      else
+      {
+        accumulateImage(local_, myPiece, to, m == 0, statistics);
+      }
     }
-    else if (inWorking_)
-    {
-      accumulateWire(dense, ownPiece_.data(), ownPiece_.data() + ownPiece_.size(), myPiece, to, m == 0, statistics);
-    }
-    else
-    {
-      accumulateImage(local_, myPiece, to, m == 0, statistics);
-    }
+    blendSeconds += comm.now() - blendStart;
+  };
+  blendArrived();
+  for (int message; (message = comm.waitAnyMessage(receives_)) >= 0;)
+  {
+    arrived_[memberOfMessage_[size_t(message)]] = 1;
+    blendArrived();
   }
   const double blended = comm.now();
-  statistics.seconds.blend += blended - received;
+  statistics.seconds.blend += blendSeconds;
+  statistics.seconds.exchange += blended - start - blendSeconds;
   comm.waitAll(sends_);
   statistics.seconds.exchange += comm.now() - blended;
   inWorking_ = true;

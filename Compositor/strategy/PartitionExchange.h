@@ -82,6 +82,8 @@ private:
   int step_ = 0; // steps entered in this run of the frame
   std::vector<uint8_t> sendBuffer_, receiveBuffer_, ownPiece_;
   std::vector<size_t> sendOffset_, receiveOffset_, received_;
+  std::vector<uint8_t> arrived_;        // per member of the round: its piece is in
+  std::vector<size_t> memberOfMessage_; // per receive message of the round: its member
   RequestSet receives_, sends_;
 };
 
