@@ -22,48 +22,53 @@ FrameSummary frameThatTook(double exchange, uint64_t payload, uint64_t wire, dou
   return summary;
 }
 
-struct Link
-{
-  // Each codec's frame, as it would run on this link.
-  std::map<Compression, FrameSummary> frames;
-};
+using Link = std::map<Compression, FrameSummary>; // each codec's frame, as it runs on one link
 
-// The codec auto settles on after its measuring frames, run on link.
-Compression settledChoice(const Link& link)
+// 1 MB of packed spans on a 100 Mbit/s link: about 84 ms as it is; the codecs halve the bytes or
+// better for a few milliseconds of their own.
+Link slowLink()
 {
-  CompressionChoice choice(Compression::Auto);
+  const uint64_t payload = 1000000;
+  return { { Compression::Off, frameThatTook(0.084, payload, payload, 0.0) },
+    { Compression::LZ4, frameThatTook(0.050, payload, 560000, 0.003) },
+    { Compression::Zstd, frameThatTook(0.040, payload, 500000, 0.004) } };
+}
+
+// Shared memory: the bytes move in a millisecond, and most of a frame's exchange is waiting for
+// slower peers. Compression only adds its own time, though the wire bytes halve.
+Link fastLink()
+{
+  const uint64_t payload = 1000000;
+  return { { Compression::Off, frameThatTook(0.010, payload, payload, 0.0) },
+    { Compression::LZ4, frameThatTook(0.013, payload, 560000, 0.003) },
+    { Compression::Zstd, frameThatTook(0.015, payload, 500000, 0.005) } };
+}
+
+// Runs frames on link from frame to frame `until`, and returns the codec the last one used.
+Compression runOn(CompressionChoice& choice, const Link& link, int& frame, int until)
+{
   Compression used = Compression::Off;
-  for (int frame = 0; frame < 10; ++frame)
+  for (; frame < until; ++frame)
   {
     used = choice.forNextFrame();
-    choice.learn(used, link.frames.at(used));
+    choice.learn(used, link.at(used));
   }
   return used;
 }
 } // namespace
 
-// 1 MB of packed spans on a 100 Mbit/s link: about 84 ms as it is, and zstd halves the bytes for
-// 4 ms of codec time.
 TEST(CompressionChoice, CompressesOnASlowLink)
 {
-  const uint64_t payload = 1000000;
-  Link slow;
-  slow.frames[Compression::Off] = frameThatTook(0.084, payload, payload, 0.0);
-  slow.frames[Compression::LZ4] = frameThatTook(0.050, payload, 560000, 0.003);
-  slow.frames[Compression::Zstd] = frameThatTook(0.040, payload, 500000, 0.004);
-  EXPECT_EQ(settledChoice(slow), Compression::Zstd);
+  CompressionChoice choice(Compression::Auto);
+  int frame = 0;
+  EXPECT_EQ(runOn(choice, slowLink(), frame, 10), Compression::Zstd);
 }
 
-// Shared memory: the bytes move in a millisecond, and most of a frame's exchange is waiting for
-// slower peers. Compression only adds its own time, though the wire bytes halve.
 TEST(CompressionChoice, KeepsOffWhereTheCodecCostsMoreThanItSaves)
 {
-  const uint64_t payload = 1000000;
-  Link fast;
-  fast.frames[Compression::Off] = frameThatTook(0.010, payload, payload, 0.0);
-  fast.frames[Compression::LZ4] = frameThatTook(0.013, payload, 560000, 0.003);
-  fast.frames[Compression::Zstd] = frameThatTook(0.015, payload, 500000, 0.005);
-  EXPECT_EQ(settledChoice(fast), Compression::Off);
+  CompressionChoice choice(Compression::Auto);
+  int frame = 0;
+  EXPECT_EQ(runOn(choice, fastLink(), frame, 10), Compression::Off);
 }
 
 // A fixed option is used as it is, whatever the frames show.
@@ -81,34 +86,15 @@ TEST(CompressionChoice, AFixedOptionIsKept)
 // follows what those frames show.
 TEST(CompressionChoice, MeasuresAgainAndFollowsALinkThatChanges)
 {
-  const uint64_t payload = 1000000;
   CompressionChoice choice(Compression::Auto);
-  std::map<Compression, FrameSummary> slow = {
-    { Compression::Off, frameThatTook(0.084, payload, payload, 0.0) },
-    { Compression::LZ4, frameThatTook(0.050, payload, 560000, 0.003) },
-    { Compression::Zstd, frameThatTook(0.040, payload, 500000, 0.004) } };
-  std::map<Compression, FrameSummary> fast = {
-    { Compression::Off, frameThatTook(0.010, payload, payload, 0.0) },
-    { Compression::LZ4, frameThatTook(0.013, payload, 560000, 0.003) },
-    { Compression::Zstd, frameThatTook(0.015, payload, 500000, 0.005) } };
   int frame = 0;
-  for (; frame < 10; ++frame)
-  {
-    const Compression used = choice.forNextFrame();
-    choice.learn(used, slow.at(used));
-  }
+  runOn(choice, slowLink(), frame, 10);
   EXPECT_EQ(choice.forNextFrame(), Compression::Zstd);
   // Until the next measuring frames, only zstd's own figures change, and it stays.
-  for (; frame < CompressionChoice::RemeasureEvery; ++frame)
+  while (frame < CompressionChoice::RemeasureEvery)
   {
-    const Compression used = choice.forNextFrame();
-    EXPECT_EQ(used, Compression::Zstd) << "frame " << frame;
-    choice.learn(used, fast.at(used));
+    EXPECT_EQ(runOn(choice, fastLink(), frame, frame + 1), Compression::Zstd) << "frame " << frame;
   }
-  for (; frame < 2 * CompressionChoice::RemeasureEvery - 1; ++frame)
-  {
-    const Compression used = choice.forNextFrame();
-    choice.learn(used, fast.at(used));
-  }
+  runOn(choice, fastLink(), frame, 2 * CompressionChoice::RemeasureEvery - 1);
   EXPECT_EQ(choice.forNextFrame(), Compression::Off);
 }
