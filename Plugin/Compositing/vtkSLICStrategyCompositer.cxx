@@ -3,6 +3,7 @@
 #include "strategy/Strategy.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkMPICommunicator.h"
 #include "vtkMPI.h"
@@ -206,6 +207,7 @@ void vtkSLICStrategyCompositer::SetRenderer(vtkRenderer* renderer)
 void vtkSLICStrategyCompositer::CompositeBuffer(
   vtkDataArray* pBuf, vtkFloatArray* zBuf, vtkDataArray* vtkNotUsed(pTmp), vtkFloatArray* vtkNotUsed(zTmp))
 {
+  this->InvokeEvent(vtkCommand::StartEvent);
   this->LastError.clear();
   this->LastFallbackReason.clear();
   this->LastFrameStatus = COMPOSITED;
@@ -225,6 +227,23 @@ void vtkSLICStrategyCompositer::CompositeBuffer(
   {
     this->Fail(pBuf, "SLIC (" + this->Algorithm + "): " + error.what());
   }
+  this->InvokeEvent(vtkCommand::EndEvent);
+}
+
+const char* vtkSLICStrategyCompositer::GetPhaseName(int phase)
+{
+  static const char* const names[NUMBER_OF_PHASES] = { "schedule", "exchange", "blend", "collect" };
+  return phase >= 0 && phase < NUMBER_OF_PHASES ? names[phase] : nullptr;
+}
+
+double vtkSLICStrategyCompositer::GetPhaseTime(int phase) const
+{
+  return phase >= 0 && phase < NUMBER_OF_PHASES ? this->PhaseTimes[phase] : 0.0;
+}
+
+double vtkSLICStrategyCompositer::GetSlowestRankPhaseTime(int phase) const
+{
+  return phase >= 0 && phase < NUMBER_OF_PHASES ? this->SlowestRankPhaseTimes[phase] : 0.0;
 }
 
 bool vtkSLICStrategyCompositer::MakeCommunicator(vtkDataArray* pBuf)
@@ -543,6 +562,17 @@ void vtkSLICStrategyCompositer::Internals::ReadStatistics(
   self.ExchangeTime = summary.maxSeconds.exchange;
   self.BlendTime = summary.maxSeconds.blend;
   self.CollectTime = summary.maxSeconds.collect;
+  const auto phases = [](const slic::PhaseSeconds& seconds, double* times) {
+    times[SCHEDULE_PHASE] = seconds.schedule;
+    times[EXCHANGE_PHASE] = seconds.exchange;
+    times[BLEND_PHASE] = seconds.blend;
+    times[COLLECT_PHASE] = seconds.collect;
+  };
+  phases(strategy.statistics().seconds, self.PhaseTimes);
+  const auto slowest = std::max_element(summary.perRank.begin(), summary.perRank.end(),
+    [](const slic::RankFigures& a, const slic::RankFigures& b) { return a.seconds.total < b.seconds.total; });
+  self.SlowestRank = slowest != summary.perRank.end() ? int(slowest - summary.perRank.begin()) : 0;
+  phases(slowest != summary.perRank.end() ? slowest->seconds : slic::PhaseSeconds{}, self.SlowestRankPhaseTimes);
   self.BytesSent = strategy.statistics().traffic.bytesSent;
   self.MessagesSent = strategy.statistics().traffic.messagesSent;
   self.BytesSentTotal = summary.bytesSentTotal;
@@ -590,6 +620,12 @@ void vtkSLICStrategyCompositer::PrintSelf(ostream& os, vtkIndent indent)
      << this->LocalBounds[2] << " " << this->LocalBounds[3] << " " << this->LocalBounds[4] << " "
      << this->LocalBounds[5] << "\n";
   os << indent << "CompositeTime: " << this->CompositeTime << "\n";
+  os << indent << "SlowestRank: " << this->SlowestRank << "\n";
+  for (int phase = 0; phase < NUMBER_OF_PHASES; ++phase)
+  {
+    os << indent << "PhaseTime " << GetPhaseName(phase) << ": " << this->PhaseTimes[phase]
+       << " (slowest rank " << this->SlowestRankPhaseTimes[phase] << ")\n";
+  }
   os << indent << "BytesSentTotal: " << this->BytesSentTotal << "\n";
   os << indent << "BytesIntoHost: " << this->BytesIntoHost << "\n";
   os << indent << "LastError: " << this->LastError << "\n";

@@ -39,7 +39,9 @@
  * (GetPixelsOutsideFootprint), which it would not composite; when there are any, the frame falls
  * back to the reference strategy, so that no drawn pixel is lost.
  *
- * After each call the last frame's statistics are readable on every rank.
+ * After each call the last frame's statistics are readable on every rank. Each call is bracketed
+ * by vtkCommand::StartEvent and vtkCommand::EndEvent on every rank, the end after the statistics
+ * are read, whether the frame composited, fell back or failed: observers time and log it there.
  */
 #ifndef vtkSLICStrategyCompositer_h
 #define vtkSLICStrategyCompositer_h
@@ -173,6 +175,30 @@ public:
   vtkGetMacro(CollectTime, double);
   ///@}
 
+  enum Phases
+  {
+    SCHEDULE_PHASE = 0,
+    EXCHANGE_PHASE = 1,
+    BLEND_PHASE = 2,
+    COLLECT_PHASE = 3,
+    NUMBER_OF_PHASES = 4
+  };
+
+  ///@{
+  /**
+   * The last frame's phases, one of Phases: "schedule", "exchange", "blend", "collect" (nullptr
+   * for any other value); this rank's seconds in each; and the seconds of the slowest rank (the
+   * largest total, GetSlowestRank), the same on every rank. The slowest rank's phases add up to at
+   * most CompositeTime, which the maxima above, each perhaps another rank's, need not. A phase the
+   * strategy does not have (the reference schedules nothing) is 0. Phases interleave in time
+   * (SLIC blends between receives), so each is a sum of intervals, not one interval.
+   */
+  static const char* GetPhaseName(int phase);
+  double GetPhaseTime(int phase) const;
+  double GetSlowestRankPhaseTime(int phase) const;
+  vtkGetMacro(SlowestRank, int);
+  ///@}
+
   ///@{
   /**
    * The last frame's traffic: bytes and messages this rank sent, their totals over ranks, the
@@ -225,6 +251,8 @@ protected:
   bool DrawsOutsideBounds = false;
 
   double CompositeTime = 0, ScheduleTime = 0, ExchangeTime = 0, BlendTime = 0, CollectTime = 0;
+  double PhaseTimes[NUMBER_OF_PHASES] = {}, SlowestRankPhaseTimes[NUMBER_OF_PHASES] = {};
+  int SlowestRank = 0;
   vtkTypeUInt64 BytesSent = 0, BytesSentTotal = 0, BytesIntoHost = 0, MessagesSent = 0, MessagesTotal = 0;
   vtkTypeUInt64 InvalidPixels = 0, PixelsOutsideFootprint = 0, FallbackCount = 0;
   int LastFrameStatus = COMPOSITED;
