@@ -24,7 +24,74 @@
         </EnumerationDomain>
         <Documentation>
           The compositing strategy: SLIC (scheduled spans, the default), BinarySwap (folding for
-          any rank count), DirectSend, or RadixK (k = 8).
+          any rank count), DirectSend, or RadixK (rounds of at most RadixK ranks).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AssignmentRule"
+                         command="SetAssignmentRule"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper" />
+          <Entry value="1" text="HostAware" />
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="CompositingAlgorithm" value="0" />
+        </Hints>
+        <Documentation>
+          SLIC only: which rank blends each span that several ranks cover. HostAware (the
+          default) lets the host blend the two-rank overlaps it covers, which never sends more
+          bytes into the host and often fewer in all; Paper is the rule of the SLIC paper.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadixK"
+                         command="SetRadixK"
+                         number_of_elements="1"
+                         default_values="8"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="CompositingAlgorithm" value="3" />
+        </Hints>
+        <Documentation>
+          RadixK only: the largest round, at least 2 (default 8). The ranks are factored into
+          rounds of at most k ranks each; a prime factor above k is a round of its own.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Compression"
+                         command="SetCompression"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="LZ4" />
+          <Entry value="2" text="Zstd" />
+          <Entry value="3" text="Auto" />
+        </EnumerationDomain>
+        <Documentation>
+          Lossless compression of every message after packing: Off (the default), LZ4, Zstd, or
+          Auto, which chooses per frame from the measured link and codec, alike on every rank.
+          It pays on links slower than the codec.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MarginPixels"
+                         command="SetMarginPixels"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Whole pixels by which each rank's footprint is dilated, at least 0 (default 1: VTK's
+          GPU ray caster draws up to one pixel beyond a block's footprint). Raise it for
+          renderers that draw further past their bounds (FootprintCheck finds them).
         </Documentation>
       </IntVectorProperty>
 
@@ -57,6 +124,50 @@
         <SimpleDoubleInformationHelper />
         <Documentation>
           Seconds the last composited frame took on its slowest rank.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastScheduleTime"
+                            command="GetLastScheduleTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent computing its schedule
+          (footprints, spans, assignment); SLIC's phase, 0 for the other algorithms.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastExchangeTime"
+                            command="GetLastExchangeTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent sending and receiving the
+          pieces to blend, waits included.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastBlendTime"
+                            command="GetLastBlendTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent blending.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastCollectTime"
+                            command="GetLastCollectTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent sending results to the
+          host and assembling the final image. The four phases add up to at most
+          LastCompositeTime, which also holds the frame's agreement between the ranks.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -160,6 +271,46 @@
         <SimpleIntInformationHelper />
         <Documentation>
           Whether the server's view checks the footprints.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AssignmentRuleInfo"
+                         command="GetAssignmentRule"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The assignment rule the server's view holds, which a refused value leaves as it was.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadixKInfo"
+                         command="GetRadixK"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The radix-k k the server's view holds.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="CompressionInfo"
+                         command="GetCompression"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The compression the server's view holds.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MarginPixelsInfo"
+                         command="GetMarginPixels"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The footprint margin the server's view holds.
         </Documentation>
       </IntVectorProperty>
 

@@ -1,14 +1,18 @@
-"""Raw property values outside their domains, in client-server mode: pvserver on N ranks.
+"""SLICRenderView's compositing options, and raw values outside their domains, in client-server
+mode: pvserver on N ranks.
 
     python3 check_client_server_properties.py --ranks 3 --mpiexec MPIEXEC --pvserver PVSERVER \
         --pvpython PVPYTHON --plugin SLIC.so --data ct.vti --out DIR
 
-What is tested: a pvpython client sets SLICRenderView's CompositingAlgorithm to 7,
-ActivePixelEncoding to 5 and FootprintCheck to 3 through the raw properties (SetElement and
-UpdateVTKObjects, which no domain checks), rendering after each. Every server rank must refuse each
-value with an error on its stderr, exactly once; the client must read the refusal
-(LastPropertyError) and the settings the server kept (<name>Info); each next frame must composite
-as before and match RenderView's image on the same server (pv_scene.check_refused_values).
+What is tested: first a pvpython client sets each compositing option to values in its domain
+(AssignmentRule, RadixK, Compression, MarginPixels): the server's view must hold each (<name>Info),
+every frame must composite into RenderView's image with sound phase times, and the bytes must move
+as the option says (pv_scene.check_compositing_options). Then it sets each property in REFUSED to
+a value outside its domain through the raw property (SetElement and UpdateVTKObjects, which no
+domain checks), rendering after each. Every server rank must refuse each value with an error on its
+stderr, exactly once; the client must read the refusal (LastPropertyError) and the settings the
+server kept (<name>Info); each next frame must composite as before and match RenderView's image on
+the same server (pv_scene.check_refused_values).
 
 How: this file is both the driver and the client, as check_client_server_cameras.py is. The
 driver (plain /usr/bin/python3) starts pvserver under mpiexec with --tag-output, so that each line
@@ -24,7 +28,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import check_client_server as cs  # noqa: E402 (its helpers; no ParaView needed here)
 # (property, value): each outside its domain, as a script past the domain sends it.
-REFUSED = (("CompositingAlgorithm", 7), ("ActivePixelEncoding", 5), ("FootprintCheck", 3))
+REFUSED = (("CompositingAlgorithm", 7), ("ActivePixelEncoding", 5), ("FootprintCheck", 3), ("AssignmentRule", 5),
+           ("RadixK", 1), ("MarginPixels", -1), ("Compression", 7))
 CLIENT_SECONDS = 300
 # "[job,rank]<stderr>:" then vtkLogger's "ERR|" line, as mpiexec --tag-output prints it.
 REFUSAL = re.compile(r"^\[\d+,(\d+)\]<stderr>:.*ERR\|.*vtkSLICRenderView.*: (\w+ -?\d+) is not one of")
@@ -92,6 +97,7 @@ def client(args):
     checks = pv_scene.Checks()
     stats = pv_scene.statistics(view)
     checks.expect(stats["parallel"] == 1, f"the {args.ranks} server ranks composite with SLIC")
+    pv_scene.check_compositing_options(checks, view, reference, args.out, f"{args.ranks} server ranks", args.ranks)
     pv_scene.check_refused_values(checks, view, REFUSED, reference, args.out, f"{args.ranks} server ranks")
     simple.Delete(view)
     simple.Disconnect()

@@ -7,7 +7,7 @@ The CT volume (ordered compositing) in SLICRenderView with each algorithm, with 
 active-pixel encoding, must match the same scene in RenderView and the baseline
 pv-ct-np<N>.png, also with a still-render image reduction factor of 3; the opaque bone
 isosurface (z-buffer compositing) must match RenderView. The view's statistics must show a
-composited frame on every run.
+composited frame on every run. Every compositing option is set in its domain and past it.
 """
 import argparse
 import os
@@ -39,6 +39,7 @@ def check_statistics(checks, view, what, ranks):
     checks.expect(stats["bytes"] > 0 and stats["into_host"] > 0 and stats["time"] > 0,
                   f"{what}: {stats['bytes']} bytes sent, {stats['into_host']} into the host on {ranks} ranks"
                   f" in {stats['time']:.4f} s")
+    pv_scene.check_phases(checks, stats, what)
     return stats
 
 
@@ -132,9 +133,19 @@ def check_past_the_pole(checks, reader, args, ranks):
     simple.Delete(view)
 
 
+def check_compositing_options(checks, reader, args, ranks):
+    """AssignmentRule, RadixK, Compression and MarginPixels in their domains: each held, each frame
+    RenderView's image, the bytes as each option says (pv_scene.check_compositing_options); on 4
+    ranks radix-k's k = 2 makes two rounds where 8 makes one, and must change the bytes."""
+    view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"))
+    pv_scene.check_compositing_options(checks, view, os.path.join(args.out, f"icet-ct-np{ranks}.png"), args.out,
+                                       f"volume, {ranks} ranks", ranks)
+    simple.Delete(view)
+
+
 def check_refused_values(checks, reader, args, ranks):
-    """CompositingAlgorithm 7, ActivePixelEncoding 5 and FootprintCheck 3 through the raw
-    properties: each refused (the root's LastPropertyError), the view's settings kept, and the image
+    """CompositingAlgorithm 7, ActivePixelEncoding 5, FootprintCheck 3, AssignmentRule 5, RadixK 1,
+    MarginPixels -1 and Compression 7 through the raw properties: each refused (the root's LastPropertyError), the view's settings kept, and the image
     RenderView's. check_client_server_properties.py reads every server rank's errors."""
     from check_client_server_properties import REFUSED  # the client-server test sets the same values
     view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"))
@@ -160,6 +171,7 @@ def main():
     check_reduced_image(checks, reader, args, ranks)
     check_opaque(checks, reader, args, ranks)
     check_past_the_pole(checks, reader, args, ranks)
+    check_compositing_options(checks, reader, args, ranks)
     check_refused_values(checks, reader, args, ranks)
     checks.finish()
 

@@ -17,7 +17,12 @@ import image_difference  # noqa: E402
 SIZE = [320, 320]
 ALGORITHMS = ["SLIC", "BinarySwap", "DirectSend", "RadixK"]
 # The view's settable properties, whose values the server's view reports as <name>Info.
-SETTINGS = ("CompositingAlgorithm", "ActivePixelEncoding", "FootprintCheck")
+SETTINGS = ("CompositingAlgorithm", "ActivePixelEncoding", "FootprintCheck", "AssignmentRule", "RadixK",
+            "MarginPixels", "Compression")
+# What check_refused_values leaves set: DirectSend, encoded, checked, the other options' defaults.
+SETTINGS_AFTER_REFUSALS = dict(zip(SETTINGS, (2, 1, 1, 1, 8, 1, 0)))
+# The last frame's phases on its slowest rank, as LastScheduleTime, ...
+PHASES = ("Schedule", "Exchange", "Blend", "Collect")
 
 # Soft tissue faint, bone bright: the transfer function of Documentation/Examples/parallel_volume.py.
 CT_POINTS = [(-1024, (0, 0, 0), 0.0), (-300, (0.55, 0.25, 0.15), 0.0), (100, (0.88, 0.60, 0.50), 0.08),
@@ -97,7 +102,90 @@ def statistics(view):
         "outside_footprint": view.GetPropertyValue("LastPixelsOutsideFootprint"),
         "property_error": view.GetPropertyValue("LastPropertyError"),
         "settings": {name: view.GetPropertyValue(name + "Info") for name in SETTINGS},
+        "phases": {name: view.GetPropertyValue(f"Last{name}Time") for name in PHASES},
     }
+
+
+def check_phases(checks, stats, what):
+    """The slowest rank's phases: none negative, some time spent, and together no more than the
+    frame's compositing time, which holds them and the agreement (1 microsecond for rounding)."""
+    phases = stats["phases"]
+    total = sum(phases.values())
+    checks.expect(min(phases.values()) >= 0 and 0 < total <= stats["time"] + 1e-6,
+                  f"{what}: phases {phases} add up to {total:.6f} s, within the {stats['time']:.6f} s composite")
+
+
+def radix_k_rounds(ranks, k):
+    """Radix-k's rounds, as the compositor factors the ranks (Compositor/strategy/RadixKStrategy.cxx)."""
+    primes, n, p = [], ranks, 2
+    while p * p <= n:
+        while n % p == 0:
+            primes.append(p)
+            n //= p
+        p += 1
+    if n > 1:
+        primes.append(n)
+    rounds = []
+    for prime in sorted(primes, reverse=True):
+        fits = next((i for i, r in enumerate(rounds) if r * prime <= k), None)
+        if fits is None:
+            rounds.append(prime)
+        else:
+            rounds[fits] *= prime
+    return rounds
+
+
+def check_compositing_options(checks, view, reference, out, what, ranks):
+    """Each compositing option set to values in its domain: the server's view must hold it
+    (<name>Info), the frame must composite (status 0, no error, sound phases) into RenderView's
+    image, and the bytes must move as the option says: the host-aware rule changes the traffic and
+    sends no more into the host than the paper's (in total it may send more: 4 ranks here); radix-k's
+    k changes the encoded bytes exactly when it changes the rounds, and never the dense bytes (every
+    factorization sends 1 - 1/P of each image); compression sends fewer dense bytes; a wider margin
+    sends more dense bytes."""
+
+    def frame(label, **settings):
+        for name, value in settings.items():
+            setattr(view, name, value)
+        path = save(view, os.path.join(out, f"option-{label}.png"))
+        stats = statistics(view)
+        held = {name: view.SMProxy.GetProperty(name).GetElement(0) for name in settings}  # enums as numbers
+        label = f"{what}: {label}"
+        checks.expect(all(stats["settings"][name] == value for name, value in held.items()),
+                      f"{label}: the server's view holds {stats['settings']}")
+        checks.expect(stats["status"] == 0 and stats["error"] == "" and stats["property_error"] == "" and
+                      stats["bytes"] > 0, f"{label}: composited (status {stats['status']}, error {stats['error']!r},"
+                      f" {stats['bytes']} bytes, refusal {stats['property_error']!r})")
+        check_phases(checks, stats, label)
+        checks.same_image(path, reference, label + " against RenderView")
+        return stats
+
+    paper = frame("slic-paper", CompositingAlgorithm="SLIC", ActivePixelEncoding=1, AssignmentRule="Paper")
+    host_aware = frame("slic-host-aware", AssignmentRule="HostAware")
+    checks.expect((host_aware["bytes"], host_aware["into_host"]) != (paper["bytes"], paper["into_host"]) and
+                  host_aware["into_host"] <= paper["into_host"],
+                  f"{what}: host-aware sends {host_aware['bytes']} bytes, {host_aware['into_host']} into the host;"
+                  f" the paper's rule {paper['bytes']}, {paper['into_host']}")
+
+    rounds = {k: radix_k_rounds(ranks, k) for k in (2, 8)}
+    for encoding in (1, 0):
+        radix = {k: frame(f"radix-k{k}-rle{encoding}", CompositingAlgorithm="RadixK", ActivePixelEncoding=encoding,
+                          RadixK=k) for k in rounds}
+        differ = rounds[2] != rounds[8] and encoding == 1
+        checks.expect((radix[2]["bytes"] != radix[8]["bytes"]) == differ,
+                      f"{what}: radix-k, encoding {encoding}: rounds {rounds[2]} sent {radix[2]['bytes']} bytes,"
+                      f" rounds {rounds[8]} {radix[8]['bytes']} ({'different' if differ else 'the same'} expected)")
+
+    dense = frame("slic-dense", CompositingAlgorithm="SLIC", ActivePixelEncoding=0)
+    for codec in ("LZ4", "Zstd"):
+        compressed = frame(f"slic-{codec}", Compression=codec)
+        checks.expect(compressed["bytes"] < dense["bytes"],
+                      f"{what}: {codec} sent {compressed['bytes']} bytes, {dense['bytes']} uncompressed")
+    frame("slic-auto", Compression="Auto")
+    wide = frame("slic-margin4", Compression="Off", MarginPixels=4)
+    checks.expect(wide["bytes"] > dense["bytes"],
+                  f"{what}: a 4-pixel margin sent {wide['bytes']} dense bytes, 1 pixel {dense['bytes']}")
+    frame("defaults", ActivePixelEncoding=1, AssignmentRule="HostAware", RadixK=8, MarginPixels=1)
 
 
 def check_refused_values(checks, view, refused, reference, out, what):
@@ -127,9 +215,13 @@ def check_refused_values(checks, view, refused, reference, out, what):
     view.CompositingAlgorithm = "DirectSend"
     view.FootprintCheck = 1
     view.ActivePixelEncoding = 1
+    view.AssignmentRule = "HostAware"
+    view.RadixK = 8
+    view.MarginPixels = 1
+    view.Compression = "Off"
     simple.Render(view)
     stats = statistics(view)
-    checks.expect(stats["property_error"] == "" and stats["settings"] == dict(zip(SETTINGS, (2, 1, 1))),
+    checks.expect(stats["property_error"] == "" and stats["settings"] == SETTINGS_AFTER_REFUSALS,
                   f"{what}: values in the domain take ({stats['settings']}) and clear the refusal"
                   f" ({stats['property_error']!r})")
     checks.expect(0 < stats["bytes"] < before["bytes"], f"{what}: encoded, {stats['bytes']} bytes")

@@ -31,6 +31,14 @@ void vtkSLICCompositingInformation::CopyFromObject(vtkObject* object)
   this->ActivePixelEncoding = view->GetActivePixelEncoding() ? 1 : 0;
   this->FootprintCheck = view->GetFootprintCheck() ? 1 : 0;
   this->PropertyError = view->GetLastPropertyError();
+  this->ScheduleTime = view->GetLastScheduleTime();
+  this->ExchangeTime = view->GetLastExchangeTime();
+  this->BlendTime = view->GetLastBlendTime();
+  this->CollectTime = view->GetLastCollectTime();
+  this->AssignmentRule = view->GetAssignmentRule();
+  this->RadixK = view->GetRadixK();
+  this->MarginPixels = view->GetMarginPixels();
+  this->Compression = view->GetCompression();
 }
 
 void vtkSLICCompositingInformation::CopyToStream(vtkClientServerStream* stream)
@@ -39,7 +47,9 @@ void vtkSLICCompositingInformation::CopyToStream(vtkClientServerStream* stream)
   *stream << vtkClientServerStream::Reply << this->CompositeTime << this->BytesSent
           << this->BytesIntoHost << this->CompositesInParallel << this->CompositingError.c_str()
           << this->FrameStatus << this->FallbackCount << this->PixelsOutsideFootprint << this->CompositingAlgorithm
-          << this->ActivePixelEncoding << this->FootprintCheck << this->PropertyError.c_str()
+          << this->ActivePixelEncoding << this->FootprintCheck << this->PropertyError.c_str() << this->ScheduleTime
+          << this->ExchangeTime << this->BlendTime << this->CollectTime << this->AssignmentRule << this->RadixK
+          << this->MarginPixels << this->Compression
           << vtkClientServerStream::End;
 }
 
@@ -53,7 +63,11 @@ void vtkSLICCompositingInformation::CopyFromStream(const vtkClientServerStream* 
     !stream->GetArgument(0, 5, &this->FrameStatus) || !stream->GetArgument(0, 6, &this->FallbackCount) ||
     !stream->GetArgument(0, 7, &this->PixelsOutsideFootprint) ||
     !stream->GetArgument(0, 8, &this->CompositingAlgorithm) || !stream->GetArgument(0, 9, &this->ActivePixelEncoding) ||
-    !stream->GetArgument(0, 10, &this->FootprintCheck) || !stream->GetArgument(0, 11, &propertyError))
+    !stream->GetArgument(0, 10, &this->FootprintCheck) || !stream->GetArgument(0, 11, &propertyError) ||
+    !stream->GetArgument(0, 12, &this->ScheduleTime) || !stream->GetArgument(0, 13, &this->ExchangeTime) ||
+    !stream->GetArgument(0, 14, &this->BlendTime) || !stream->GetArgument(0, 15, &this->CollectTime) ||
+    !stream->GetArgument(0, 16, &this->AssignmentRule) || !stream->GetArgument(0, 17, &this->RadixK) ||
+    !stream->GetArgument(0, 18, &this->MarginPixels) || !stream->GetArgument(0, 19, &this->Compression))
   {
     vtkErrorMacro("malformed SLIC compositing statistics from the server");
     return;
@@ -77,4 +91,12 @@ void vtkSLICCompositingInformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
   os << indent << "FootprintCheck: " << this->FootprintCheck << "\n";
   os << indent << "PropertyError: " << this->PropertyError << "\n";
+  os << indent << "ScheduleTime: " << this->ScheduleTime << "\n";
+  os << indent << "ExchangeTime: " << this->ExchangeTime << "\n";
+  os << indent << "BlendTime: " << this->BlendTime << "\n";
+  os << indent << "CollectTime: " << this->CollectTime << "\n";
+  os << indent << "AssignmentRule: " << this->AssignmentRule << "\n";
+  os << indent << "RadixK: " << this->RadixK << "\n";
+  os << indent << "MarginPixels: " << this->MarginPixels << "\n";
+  os << indent << "Compression: " << this->Compression << "\n";
 }

@@ -30,6 +30,10 @@ public:
   void CopyFromStream(const vtkClientServerStream* stream) override;
 
   vtkGetMacro(CompositeTime, double);
+  vtkGetMacro(ScheduleTime, double);
+  vtkGetMacro(ExchangeTime, double);
+  vtkGetMacro(BlendTime, double);
+  vtkGetMacro(CollectTime, double);
   vtkGetMacro(BytesSent, vtkIdType);
   vtkGetMacro(BytesIntoHost, vtkIdType);
   vtkGetMacro(CompositesInParallel, int);
@@ -40,6 +44,10 @@ public:
   vtkGetMacro(CompositingAlgorithm, int);
   vtkGetMacro(ActivePixelEncoding, int);
   vtkGetMacro(FootprintCheck, int);
+  vtkGetMacro(AssignmentRule, int);
+  vtkGetMacro(RadixK, int);
+  vtkGetMacro(MarginPixels, int);
+  vtkGetMacro(Compression, int);
   const char* GetPropertyError() const { return this->PropertyError.c_str(); }
 
 protected:
@@ -50,7 +58,7 @@ private:
   vtkSLICCompositingInformation(const vtkSLICCompositingInformation&) = delete;
   void operator=(const vtkSLICCompositingInformation&) = delete;
 
-  double CompositeTime = 0;
+  double CompositeTime = 0, ScheduleTime = 0, ExchangeTime = 0, BlendTime = 0, CollectTime = 0;
   vtkIdType BytesSent = 0;
   vtkIdType BytesIntoHost = 0;
   int CompositesInParallel = 0;
@@ -61,6 +69,7 @@ private:
   int CompositingAlgorithm = 0;
   int ActivePixelEncoding = 0;
   int FootprintCheck = 0;
+  int AssignmentRule = 0, RadixK = 0, MarginPixels = 0, Compression = 0;
   std::string PropertyError;
 };
 

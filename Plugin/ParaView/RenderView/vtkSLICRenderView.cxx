@@ -69,6 +69,28 @@ const char* algorithmName(int algorithm)
     default: return nullptr;
   }
 }
+
+const char* assignmentRuleName(int rule)
+{
+  switch (rule)
+  {
+    case vtkSLICRenderView::PAPER: return "Paper";
+    case vtkSLICRenderView::HOST_AWARE: return "HostAware";
+    default: return nullptr;
+  }
+}
+
+const char* compressionName(int compression)
+{
+  switch (compression)
+  {
+    case vtkSLICStrategyCompositer::COMPRESSION_OFF: return "Off";
+    case vtkSLICStrategyCompositer::COMPRESSION_LZ4: return "LZ4";
+    case vtkSLICStrategyCompositer::COMPRESSION_ZSTD: return "Zstd";
+    case vtkSLICStrategyCompositer::COMPRESSION_AUTO: return "Auto";
+    default: return nullptr;
+  }
+}
 }
 
 vtkSLICRenderView* vtkSLICRenderView::New()
@@ -108,6 +130,16 @@ void vtkSLICRenderView::InstallCompositer()
   this->Compositer = newCompositer(this->CompositingAlgorithm);
   this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
   this->Compositer->SetFootprintCheck(this->FootprintCheck);
+  this->Compositer->SetMarginPixels(this->MarginPixels);
+  this->Compositer->SetCompression(this->Compression);
+  if (auto* slic = vtkSLICCompositer::SafeDownCast(this->Compositer))
+  {
+    slic->SetHostAware(this->AssignmentRule == HOST_AWARE);
+  }
+  if (auto* radixK = vtkRadixKCompositer::SafeDownCast(this->Compositer))
+  {
+    radixK->SetRadixK(this->RadixK);
+  }
   if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
   {
     compositing->SetCompositer(this->Compositer);
@@ -145,6 +177,70 @@ void vtkSLICRenderView::SetCompositingAlgorithm(int algorithm)
   {
     this->CompositingAlgorithm = algorithm;
     this->InstallCompositer();
+    this->Modified();
+  }
+}
+
+void vtkSLICRenderView::SetAssignmentRule(int rule)
+{
+  if (!this->Accepts("AssignmentRule", rule, assignmentRuleName(rule) != nullptr, "Paper (0), HostAware (1)"))
+  {
+    return;
+  }
+  if (rule != this->AssignmentRule)
+  {
+    this->AssignmentRule = rule;
+    if (auto* slic = vtkSLICCompositer::SafeDownCast(this->Compositer))
+    {
+      slic->SetHostAware(this->AssignmentRule == HOST_AWARE);
+    }
+    this->Modified();
+  }
+}
+
+// The compositer would fail every frame with k below 2; refused here instead, on every rank.
+void vtkSLICRenderView::SetRadixK(int k)
+{
+  if (!this->Accepts("RadixK", k, k >= 2, "2, 3, 4, ..."))
+  {
+    return;
+  }
+  if (k != this->RadixK)
+  {
+    this->RadixK = k;
+    if (auto* radixK = vtkRadixKCompositer::SafeDownCast(this->Compositer))
+    {
+      radixK->SetRadixK(this->RadixK);
+    }
+    this->Modified();
+  }
+}
+
+void vtkSLICRenderView::SetMarginPixels(int pixels)
+{
+  if (!this->Accepts("MarginPixels", pixels, pixels >= 0, "0, 1, 2, ..."))
+  {
+    return;
+  }
+  if (pixels != this->MarginPixels)
+  {
+    this->MarginPixels = pixels;
+    this->Compositer->SetMarginPixels(this->MarginPixels);
+    this->Modified();
+  }
+}
+
+void vtkSLICRenderView::SetCompression(int compression)
+{
+  if (!this->Accepts("Compression", compression, compressionName(compression) != nullptr,
+        "Off (0), LZ4 (1), Zstd (2), Auto (3)"))
+  {
+    return;
+  }
+  if (compression != this->Compression)
+  {
+    this->Compression = compression;
+    this->Compositer->SetCompression(this->Compression);
     this->Modified();
   }
 }
@@ -288,11 +384,35 @@ const char* vtkSLICRenderView::GetLastCompositingError()
   return this->Compositer->GetLastError();
 }
 
+double vtkSLICRenderView::GetLastScheduleTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::SCHEDULE_PHASE);
+}
+
+double vtkSLICRenderView::GetLastExchangeTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::EXCHANGE_PHASE);
+}
+
+double vtkSLICRenderView::GetLastBlendTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::BLEND_PHASE);
+}
+
+double vtkSLICRenderView::GetLastCollectTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::COLLECT_PHASE);
+}
+
 void vtkSLICRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CompositingAlgorithm: " << algorithmName(this->CompositingAlgorithm) << "\n";
   os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
   os << indent << "FootprintCheck: " << this->FootprintCheck << "\n";
+  os << indent << "AssignmentRule: " << assignmentRuleName(this->AssignmentRule) << "\n";
+  os << indent << "RadixK: " << this->RadixK << "\n";
+  os << indent << "MarginPixels: " << this->MarginPixels << "\n";
+  os << indent << "Compression: " << compressionName(this->Compression) << "\n";
   os << indent << "CompositesInParallel: " << this->GetCompositesInParallel() << "\n";
 }

@@ -50,6 +50,55 @@ public:
   vtkGetMacro(CompositingAlgorithm, int);
   ///@}
 
+  enum AssignmentRules
+  {
+    PAPER = 0,
+    HOST_AWARE = 1
+  };
+
+  ///@{
+  /**
+   * SLIC's rule for which rank blends each overlap span, one of AssignmentRules: the paper's
+   * (a covering rank by position), or host-aware (the default: the host keeps the two-rank
+   * overlaps it covers, never more bytes into the host; in total not always fewer, see
+   * Documentation/ParaView.md). Only SLIC uses it.
+   * Any other value is refused with an error and leaves the rule unchanged.
+   */
+  void SetAssignmentRule(int rule);
+  vtkGetMacro(AssignmentRule, int);
+  ///@}
+
+  ///@{
+  /**
+   * Radix-k's largest round, at least 2: the ranks are factored into rounds of at most k (a
+   * prime factor above k is a round of its own). Default 8. Only RadixK uses it. A value below 2
+   * is refused with an error and leaves k unchanged.
+   */
+  void SetRadixK(int k);
+  vtkGetMacro(RadixK, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whole pixels by which each rank's footprint is dilated, for renderers that draw past their
+   * bounds. Default 1 (VTK's GPU ray caster draws up to a pixel beyond a block's footprint). A
+   * negative value is refused with an error and leaves the margin unchanged.
+   */
+  void SetMarginPixels(int pixels);
+  vtkGetMacro(MarginPixels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Lossless compression of every message, one of vtkSLICStrategyCompositer's
+   * CompressionValues: off (the default), LZ4, Zstd, or auto (chosen per frame from the
+   * measured link and codec). Pays on links slower than the codec. Any other value is refused
+   * with an error and leaves the setting unchanged.
+   */
+  void SetCompression(int compression);
+  vtkGetMacro(Compression, int);
+  ///@}
+
   ///@{
   /**
    * Send only non-background pixels, run-length encoded, as IceT always does. Default on.
@@ -77,6 +126,19 @@ public:
   vtkIdType GetLastBytesSent();
   vtkIdType GetLastBytesIntoHost();
   const char* GetLastCompositingError();
+  ///@}
+
+  ///@{
+  /**
+   * The last composited frame's phases on its slowest rank (the one whose compositing took
+   * longest), seconds: computing the schedule, exchanging pieces, blending them, and collecting
+   * the results on the host. They add up to at most GetLastCompositeTime (which also holds the
+   * frame's agreement). Zero before the first composited frame.
+   */
+  double GetLastScheduleTime();
+  double GetLastExchangeTime();
+  double GetLastBlendTime();
+  double GetLastCollectTime();
   ///@}
 
   ///@{
@@ -126,6 +188,10 @@ private:
   int CompositingAlgorithm = SLIC;
   bool ActivePixelEncoding = true;
   bool FootprintCheck = false;
+  int AssignmentRule = HOST_AWARE;
+  int RadixK = 8;
+  int MarginPixels = 1;
+  int Compression = 0; // vtkSLICStrategyCompositer::COMPRESSION_OFF
   std::string LastPropertyError, RefusedProperty;
   vtkSmartPointer<vtkSLICStrategyCompositer> Compositer;
   vtkNew<vtkCamera> RebuiltCamera; // the root's camera as the other ranks rebuild it

@@ -29,6 +29,14 @@ void vtkSMSLICRenderViewProxy::UpdatePropertyInformationInternal(vtkSMProperty* 
   vtkSMPropertyHelper(this, "CompositingAlgorithmInfo").Set(statistics->GetCompositingAlgorithm());
   vtkSMPropertyHelper(this, "ActivePixelEncodingInfo").Set(statistics->GetActivePixelEncoding());
   vtkSMPropertyHelper(this, "FootprintCheckInfo").Set(statistics->GetFootprintCheck());
+  vtkSMPropertyHelper(this, "LastScheduleTime").Set(statistics->GetScheduleTime());
+  vtkSMPropertyHelper(this, "LastExchangeTime").Set(statistics->GetExchangeTime());
+  vtkSMPropertyHelper(this, "LastBlendTime").Set(statistics->GetBlendTime());
+  vtkSMPropertyHelper(this, "LastCollectTime").Set(statistics->GetCollectTime());
+  vtkSMPropertyHelper(this, "AssignmentRuleInfo").Set(statistics->GetAssignmentRule());
+  vtkSMPropertyHelper(this, "RadixKInfo").Set(statistics->GetRadixK());
+  vtkSMPropertyHelper(this, "MarginPixelsInfo").Set(statistics->GetMarginPixels());
+  vtkSMPropertyHelper(this, "CompressionInfo").Set(statistics->GetCompression());
 }
 
 void vtkSMSLICRenderViewProxy::PrintSelf(ostream& os, vtkIndent indent)
