@@ -85,3 +85,13 @@ add_test(NAME paraview.catalyst.np3
           --mpiexec ${MPIEXEC_EXECUTABLE} --python /usr/bin/python3 --plugin ${plugin} --out ${out}/catalyst-np3)
 set_tests_properties(paraview.catalyst.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   PASS_REGULAR_EXPRESSION "catalyst: all checks passed" RUN_SERIAL ON ${preflags_environment} ${skip})
+
+# The Timer Log's and the rendering log's SLIC entries on every one of 3 pvbatch ranks, with the
+# rendering log raised to INFO (PARAVIEW_LOG_RENDERING_VERBOSITY) and written per rank by -l.
+add_test(NAME paraview.logging.np3
+  COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
+          ${SLIC_PVBATCH} --force-offscreen-rendering -l ${out}/logging-np3/render.log,INFO
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_logging.py --plugin ${plugin} --data ${ct} --log ${out}/logging-np3/render.log)
+set_tests_properties(paraview.logging.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  ENVIRONMENT PARAVIEW_LOG_RENDERING_VERBOSITY=INFO
+  PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})

@@ -3,18 +3,21 @@
 #include "vtkBinarySwapCompositer.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkCompositedSynchronizedRenderers.h"
 #include "vtkDirectSendCompositer.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLogger.h"
 #include "vtkPVRenderViewDataDeliveryManager.h"
 #include "vtkPVRenderViewSettings.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkRadixKCompositer.h"
 #include "vtkRenderer.h"
 #include "vtkSLICCompositer.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cmath>
@@ -91,6 +94,9 @@ const char* compressionName(int compression)
     default: return nullptr;
   }
 }
+
+// The Timer Log's and the log's name of the compositing, and of its scope in the log.
+const char* const CompositeEvent = "SLIC composite";
 }
 
 vtkSLICRenderView* vtkSLICRenderView::New()
@@ -140,6 +146,8 @@ void vtkSLICRenderView::InstallCompositer()
   {
     radixK->SetRadixK(this->RadixK);
   }
+  this->Compositer->AddObserver(vtkCommand::StartEvent, this, &vtkSLICRenderView::CompositingStarted);
+  this->Compositer->AddObserver(vtkCommand::EndEvent, this, &vtkSLICRenderView::CompositingEnded);
   if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
   {
     compositing->SetCompositer(this->Compositer);
@@ -402,6 +410,39 @@ double vtkSLICRenderView::GetLastBlendTime()
 double vtkSLICRenderView::GetLastCollectTime()
 {
   return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::COLLECT_PHASE);
+}
+
+// The compositing runs inside vtkCompositedSynchronizedRenderers, out of this view's reach: the
+// compositer's start and end events bracket it, for the Timer Log and for ParaView's rendering log.
+void vtkSLICRenderView::CompositingStarted()
+{
+  vtkTimerLog::MarkStartEvent(CompositeEvent);
+  vtkVLogStartScopeF(PARAVIEW_LOG_RENDERING_VERBOSITY(), CompositeEvent, "%s: %s (%s)", this->GetLogName().c_str(),
+    CompositeEvent, algorithmName(this->CompositingAlgorithm));
+}
+
+// The phases interleave inside the strategy (SLIC blends between receives), so they are entered
+// afterwards with their measured times, this rank's own, inside the compositing's entry.
+void vtkSLICRenderView::CompositingEnded()
+{
+  const int status = this->Compositer->GetLastFrameStatus();
+  if (status != vtkSLICStrategyCompositer::FAILED)
+  {
+    for (int phase = 0; phase < vtkSLICStrategyCompositer::NUMBER_OF_PHASES; ++phase)
+    {
+      const std::string event = std::string("SLIC ") + vtkSLICStrategyCompositer::GetPhaseName(phase);
+      const double seconds = this->Compositer->GetPhaseTime(phase);
+      vtkTimerLog::InsertTimedEvent(event.c_str(), seconds, 0);
+      vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "%s: %s %.6f s on this rank, %.6f s on the slowest (rank %d)",
+        this->GetLogName().c_str(), event.c_str(), seconds, this->Compositer->GetSlowestRankPhaseTime(phase),
+        this->Compositer->GetSlowestRank());
+    }
+  }
+  vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "%s: %s status %d, %llu bytes sent by all ranks, %.6f s",
+    this->GetLogName().c_str(), CompositeEvent, status,
+    static_cast<unsigned long long>(this->Compositer->GetBytesSentTotal()), this->Compositer->GetCompositeTime());
+  vtkLogEndScope(CompositeEvent);
+  vtkTimerLog::MarkEndEvent(CompositeEvent);
 }
 
 void vtkSLICRenderView::PrintSelf(ostream& os, vtkIndent indent)

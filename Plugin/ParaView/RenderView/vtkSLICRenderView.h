@@ -184,6 +184,8 @@ private:
   void SetCompositerBounds(bool ordered);
   void SendTheViewUpTheRootRendersWith();
   bool Accepts(const char* property, int value, bool valid, const char* accepted);
+  void CompositingStarted();
+  void CompositingEnded();
 
   int CompositingAlgorithm = SLIC;
   bool ActivePixelEncoding = true;
