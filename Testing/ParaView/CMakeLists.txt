@@ -95,3 +95,11 @@ add_test(NAME paraview.logging.np3
 set_tests_properties(paraview.logging.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   ENVIRONMENT PARAVIEW_LOG_RENDERING_VERBOSITY=INFO
   PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
+
+# The help: every SLICRenderView property documented in the XML, the page the build makes from it
+# in the plugin's compressed help (XML_DOCUMENTATION), and that help embedded in SLIC.so.
+add_test(NAME paraview.help
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_help.py
+          --xml ${PROJECT_SOURCE_DIR}/Plugin/ParaView/SLICRenderView.xml
+          --qch ${CMAKE_BINARY_DIR}/Plugin/ParaView/paraview_help/SLIC.qch --plugin ${plugin})
+set_tests_properties(paraview.help PROPERTIES LABELS paraview PASS_REGULAR_EXPRESSION "help: all checks passed")
