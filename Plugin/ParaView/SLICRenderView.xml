@@ -22,6 +22,9 @@
           <Entry value="2" text="DirectSend" />
           <Entry value="3" text="RadixK" />
         </EnumerationDomain>
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="CompositingAlgorithm" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           The compositing strategy: SLIC (scheduled spans, the default), BinarySwap (folding for
           any rank count), DirectSend, or RadixK (rounds of at most RadixK ranks).
@@ -38,6 +41,7 @@
           <Entry value="1" text="HostAware" />
         </EnumerationDomain>
         <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="AssignmentRule" unlink_if_modified="1" />
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="CompositingAlgorithm" value="0" />
         </Hints>
@@ -55,6 +59,7 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="2" />
         <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="RadixK" unlink_if_modified="1" />
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="CompositingAlgorithm" value="3" />
         </Hints>
@@ -75,6 +80,9 @@
           <Entry value="2" text="Zstd" />
           <Entry value="3" text="Auto" />
         </EnumerationDomain>
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="Compression" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           Lossless compression of every message after packing: Off (the default), LZ4, Zstd, or
           Auto, which chooses per frame from the measured link and codec, alike on every rank.
@@ -88,6 +96,9 @@
                          default_values="1"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="MarginPixels" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           Whole pixels by which each rank's footprint is dilated, at least 0 (default 1: VTK's
           GPU ray caster draws up to one pixel beyond a block's footprint). Raise it for
@@ -100,6 +111,9 @@
                          number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="ActivePixelEncoding" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           Send only non-background pixels, run-length encoded.
         </Documentation>
@@ -111,6 +125,9 @@
                          default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="FootprintCheck" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           Count, every frame, the drawn pixels that lie outside their rank's footprint and so
           would not be composited (a full pass over each rank's image), and warn the first time.
@@ -324,5 +341,98 @@
         </Documentation>
       </IntVectorProperty>
     </SLICRenderViewProxy>
+  </ProxyGroup>
+  <ProxyGroup name="settings">
+    <SettingsProxy name="SLIC"
+                   label="SLIC"
+                   processes="client">
+      <Documentation short_help="Defaults of new SLIC Render Views.">
+        The compositing options new SLIC Render Views start with (Edit > Settings > SLIC in the
+        GUI). A view follows each of them until that property is set on the view itself.
+      </Documentation>
+
+      <IntVectorProperty name="CompositingAlgorithm"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="SLIC" />
+          <Entry value="1" text="BinarySwap" />
+          <Entry value="2" text="DirectSend" />
+          <Entry value="3" text="RadixK" />
+        </EnumerationDomain>
+        <Documentation>
+          The CompositingAlgorithm new SLIC Render Views start with; the view's CompositingAlgorithm says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ActivePixelEncoding"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The ActivePixelEncoding new SLIC Render Views start with; the view's ActivePixelEncoding says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AssignmentRule"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper" />
+          <Entry value="1" text="HostAware" />
+        </EnumerationDomain>
+        <Documentation>
+          The AssignmentRule new SLIC Render Views start with; the view's AssignmentRule says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadixK"
+                         number_of_elements="1"
+                         default_values="8">
+        <IntRangeDomain name="range" min="2" />
+        <Documentation>
+          The RadixK new SLIC Render Views start with; the view's RadixK says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Compression"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="LZ4" />
+          <Entry value="2" text="Zstd" />
+          <Entry value="3" text="Auto" />
+        </EnumerationDomain>
+        <Documentation>
+          The Compression new SLIC Render Views start with; the view's Compression says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MarginPixels"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          The MarginPixels new SLIC Render Views start with; the view's MarginPixels says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FootprintCheck"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The FootprintCheck new SLIC Render Views start with; the view's FootprintCheck says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+    </SettingsProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -103,3 +103,12 @@ add_test(NAME paraview.help
           --xml ${PROJECT_SOURCE_DIR}/Plugin/ParaView/SLICRenderView.xml
           --qch ${CMAKE_BINARY_DIR}/Plugin/ParaView/paraview_help/SLIC.qch --plugin ${plugin})
 set_tests_properties(paraview.help PROPERTIES LABELS paraview PASS_REGULAR_EXPRESSION "help: all checks passed")
+
+# The settings proxy SLIC (made by UpdateSettingsProxies, which pvbatch does not call itself) as
+# the defaults of new SLIC Render Views, on 2 pvbatch ranks.
+add_test(NAME paraview.settings.np2
+  COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${SLIC_MPIEXEC_PREFLAGS}
+          ${SLIC_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_settings.py
+          --plugin ${plugin} --data ${ct})
+set_tests_properties(paraview.settings.np2 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
