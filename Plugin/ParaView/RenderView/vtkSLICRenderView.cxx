@@ -134,6 +134,19 @@ bool vtkSLICRenderView::GetCompositesInParallel()
 void vtkSLICRenderView::InstallCompositer()
 {
   this->Compositer = newCompositer(this->CompositingAlgorithm);
+  this->ConfigureCompositer();
+  this->Compositer->AddObserver(vtkCommand::StartEvent, this, &vtkSLICRenderView::CompositingStarted);
+  this->Compositer->AddObserver(vtkCommand::EndEvent, this, &vtkSLICRenderView::CompositingEnded);
+  if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
+  {
+    compositing->SetCompositer(this->Compositer);
+  }
+}
+
+// Every option, on whichever compositer is installed; the compositer rebuilds its strategy only
+// when one of them changed.
+void vtkSLICRenderView::ConfigureCompositer()
+{
   this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
   this->Compositer->SetFootprintCheck(this->FootprintCheck);
   this->Compositer->SetMarginPixels(this->MarginPixels);
@@ -146,11 +159,17 @@ void vtkSLICRenderView::InstallCompositer()
   {
     radixK->SetRadixK(this->RadixK);
   }
-  this->Compositer->AddObserver(vtkCommand::StartEvent, this, &vtkSLICRenderView::CompositingStarted);
-  this->Compositer->AddObserver(vtkCommand::EndEvent, this, &vtkSLICRenderView::CompositingEnded);
-  if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
+}
+
+// A value Accepts let through: kept, and handed to the compositer.
+template <typename Setting>
+void vtkSLICRenderView::Change(Setting& setting, int value)
+{
+  if (Setting(value) != setting)
   {
-    compositing->SetCompositer(this->Compositer);
+    setting = Setting(value);
+    this->ConfigureCompositer();
+    this->Modified();
   }
 }
 
@@ -191,93 +210,51 @@ void vtkSLICRenderView::SetCompositingAlgorithm(int algorithm)
 
 void vtkSLICRenderView::SetAssignmentRule(int rule)
 {
-  if (!this->Accepts("AssignmentRule", rule, assignmentRuleName(rule) != nullptr, "Paper (0), HostAware (1)"))
+  if (this->Accepts("AssignmentRule", rule, assignmentRuleName(rule) != nullptr, "Paper (0), HostAware (1)"))
   {
-    return;
-  }
-  if (rule != this->AssignmentRule)
-  {
-    this->AssignmentRule = rule;
-    if (auto* slic = vtkSLICCompositer::SafeDownCast(this->Compositer))
-    {
-      slic->SetHostAware(this->AssignmentRule == HOST_AWARE);
-    }
-    this->Modified();
+    this->Change(this->AssignmentRule, rule);
   }
 }
 
 // The compositer would fail every frame with k below 2; refused here instead, on every rank.
 void vtkSLICRenderView::SetRadixK(int k)
 {
-  if (!this->Accepts("RadixK", k, k >= 2, "2, 3, 4, ..."))
+  if (this->Accepts("RadixK", k, k >= 2, "2, 3, 4, ..."))
   {
-    return;
-  }
-  if (k != this->RadixK)
-  {
-    this->RadixK = k;
-    if (auto* radixK = vtkRadixKCompositer::SafeDownCast(this->Compositer))
-    {
-      radixK->SetRadixK(this->RadixK);
-    }
-    this->Modified();
+    this->Change(this->RadixK, k);
   }
 }
 
 void vtkSLICRenderView::SetMarginPixels(int pixels)
 {
-  if (!this->Accepts("MarginPixels", pixels, pixels >= 0, "0, 1, 2, ..."))
+  if (this->Accepts("MarginPixels", pixels, pixels >= 0, "0, 1, 2, ..."))
   {
-    return;
-  }
-  if (pixels != this->MarginPixels)
-  {
-    this->MarginPixels = pixels;
-    this->Compositer->SetMarginPixels(this->MarginPixels);
-    this->Modified();
+    this->Change(this->MarginPixels, pixels);
   }
 }
 
 void vtkSLICRenderView::SetCompression(int compression)
 {
-  if (!this->Accepts("Compression", compression, compressionName(compression) != nullptr,
+  if (this->Accepts("Compression", compression, compressionName(compression) != nullptr,
         "Off (0), LZ4 (1), Zstd (2), Auto (3)"))
   {
-    return;
-  }
-  if (compression != this->Compression)
-  {
-    this->Compression = compression;
-    this->Compositer->SetCompression(this->Compression);
-    this->Modified();
+    this->Change(this->Compression, compression);
   }
 }
 
 void vtkSLICRenderView::SetActivePixelEncoding(int encode)
 {
-  if (!this->Accepts("ActivePixelEncoding", encode, encode == 0 || encode == 1, "0, 1"))
+  if (this->Accepts("ActivePixelEncoding", encode, encode == 0 || encode == 1, "0, 1"))
   {
-    return;
-  }
-  if (bool(encode) != this->ActivePixelEncoding)
-  {
-    this->ActivePixelEncoding = encode;
-    this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
-    this->Modified();
+    this->Change(this->ActivePixelEncoding, encode);
   }
 }
 
 void vtkSLICRenderView::SetFootprintCheck(int check)
 {
-  if (!this->Accepts("FootprintCheck", check, check == 0 || check == 1, "0, 1"))
+  if (this->Accepts("FootprintCheck", check, check == 0 || check == 1, "0, 1"))
   {
-    return;
-  }
-  if (bool(check) != this->FootprintCheck)
-  {
-    this->FootprintCheck = check;
-    this->Compositer->SetFootprintCheck(this->FootprintCheck);
-    this->Modified();
+    this->Change(this->FootprintCheck, check);
   }
 }
 

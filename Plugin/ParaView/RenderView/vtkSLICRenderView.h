@@ -181,6 +181,9 @@ private:
 
   vtkCompositedSynchronizedRenderers* GetParallelCompositing();
   void InstallCompositer();
+  void ConfigureCompositer();
+  template <typename Setting>
+  void Change(Setting& setting, int value);
   void SetCompositerBounds(bool ordered);
   void SendTheViewUpTheRootRendersWith();
   bool Accepts(const char* property, int value, bool valid, const char* accepted);
