@@ -91,7 +91,8 @@ set_tests_properties(paraview.catalyst.np3 PROPERTIES LABELS paraview TIMEOUT 60
 add_test(NAME paraview.logging.np3
   COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
           ${SLIC_PVBATCH} --force-offscreen-rendering -l ${out}/logging-np3/render.log,INFO
-          ${CMAKE_CURRENT_SOURCE_DIR}/check_logging.py --plugin ${plugin} --data ${ct} --log ${out}/logging-np3/render.log)
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_logging.py --plugin ${plugin} --data ${ct}
+          --log ${out}/logging-np3/render.log)
 set_tests_properties(paraview.logging.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   ENVIRONMENT PARAVIEW_LOG_RENDERING_VERBOSITY=INFO
   PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})

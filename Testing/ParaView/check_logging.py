@@ -66,17 +66,20 @@ def log_failures(path, algorithm):
     """The last scope for algorithm in one rank's log file, and the phases inside it."""
     with open(path) as log:
         lines = log.read().splitlines()
-    opened = [i for i, line in enumerate(lines) if re.search(r"\{ .*: " + COMPOSITE + r" \(" + algorithm + r"\)$", line)]
+    scope = re.compile(r"\{ .*: " + COMPOSITE + r" \(" + algorithm + r"\)$")
+    opened = [i for i, line in enumerate(lines) if scope.search(line)]
     if not opened:
         return [f"{algorithm}: no scope {COMPOSITE!r} ({algorithm}) opened in {path} ({len(lines)} lines)"]
     begin = opened[-1]
-    close = next((i for i in range(begin + 1, len(lines)) if re.search(r"\} [0-9.]+ s: .*: " + COMPOSITE, lines[i])), None)
+    end = re.compile(r"\} [0-9.]+ s: .*: " + COMPOSITE)
+    close = next((i for i in range(begin + 1, len(lines)) if end.search(lines[i])), None)
     if close is None:
         return [f"{algorithm}: the scope {COMPOSITE!r} opened at line {begin + 1} of {path} never closes"]
     inside = "\n".join(lines[begin + 1:close])
     missing = [phase for phase in PHASES if not re.search(r"SLIC " + phase + r" [0-9.e+-]+ s on this rank", inside)]
     if missing:
-        return [f"{algorithm}: phases {missing} not logged inside the scope (lines {begin + 1} to {close + 1} of {path})"]
+        return [f"{algorithm}: phases {missing} not logged inside the scope"
+                f" (lines {begin + 1} to {close + 1} of {path})"]
     print(f"{algorithm}: {path} lines {begin + 1} to {close + 1}: the scope and its phases", flush=True)
     return []
 

@@ -145,8 +145,9 @@ def check_compositing_options(checks, reader, args, ranks):
 
 def check_refused_values(checks, reader, args, ranks):
     """CompositingAlgorithm 7, ActivePixelEncoding 5, FootprintCheck 3, AssignmentRule 5, RadixK 1,
-    MarginPixels -1 and Compression 7 through the raw properties: each refused (the root's LastPropertyError), the view's settings kept, and the image
-    RenderView's. check_client_server_properties.py reads every server rank's errors."""
+    MarginPixels -1 and Compression 7 through the raw properties: each refused (the root's
+    LastPropertyError), the view's settings kept, and the image RenderView's.
+    check_client_server_properties.py reads every server rank's errors."""
     from check_client_server_properties import REFUSED  # the client-server test sets the same values
     view = render("SLICRenderView", reader, pv_scene.show_volume, os.path.join(args.out, "unused.png"))
     pv_scene.check_refused_values(checks, view, REFUSED, os.path.join(args.out, f"icet-ct-np{ranks}.png"), args.out,
