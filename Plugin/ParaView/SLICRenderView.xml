@@ -22,9 +22,87 @@
           <Entry value="2" text="DirectSend" />
           <Entry value="3" text="RadixK" />
         </EnumerationDomain>
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="CompositingAlgorithm" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           The compositing strategy: SLIC (scheduled spans, the default), BinarySwap (folding for
-          any rank count), DirectSend, or RadixK (k = 8).
+          any rank count), DirectSend, or RadixK (rounds of at most RadixK ranks).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AssignmentRule"
+                         command="SetAssignmentRule"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper" />
+          <Entry value="1" text="HostAware" />
+        </EnumerationDomain>
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="AssignmentRule" unlink_if_modified="1" />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="CompositingAlgorithm" value="0" />
+        </Hints>
+        <Documentation>
+          SLIC only: which rank blends each span that several ranks cover. HostAware (the
+          default) lets the host blend the two-rank overlaps it covers, which never sends more
+          bytes into the host and often fewer in all; Paper is the rule of the SLIC paper.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadixK"
+                         command="SetRadixK"
+                         number_of_elements="1"
+                         default_values="8"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="RadixK" unlink_if_modified="1" />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="CompositingAlgorithm" value="3" />
+        </Hints>
+        <Documentation>
+          RadixK only: the largest round, at least 2 (default 8). The ranks are factored into
+          rounds of at most k ranks each; a prime factor above k is a round of its own.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Compression"
+                         command="SetCompression"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="LZ4" />
+          <Entry value="2" text="Zstd" />
+          <Entry value="3" text="Auto" />
+        </EnumerationDomain>
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="Compression" unlink_if_modified="1" />
+        </Hints>
+        <Documentation>
+          Lossless compression of every message after packing: Off (the default), LZ4, Zstd, or
+          Auto, which chooses per frame from the measured link and codec, alike on every rank.
+          It pays on links slower than the codec.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MarginPixels"
+                         command="SetMarginPixels"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="MarginPixels" unlink_if_modified="1" />
+        </Hints>
+        <Documentation>
+          Whole pixels by which each rank's footprint is dilated, at least 0 (default 1: VTK's
+          GPU ray caster draws up to one pixel beyond a block's footprint). Raise it for
+          renderers that draw further past their bounds (FootprintCheck finds them).
         </Documentation>
       </IntVectorProperty>
 
@@ -33,6 +111,9 @@
                          number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="ActivePixelEncoding" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           Send only non-background pixels, run-length encoded.
         </Documentation>
@@ -44,6 +125,9 @@
                          default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
+        <Hints>
+          <PropertyLink group="settings" proxy="SLIC" property="FootprintCheck" unlink_if_modified="1" />
+        </Hints>
         <Documentation>
           Count, every frame, the drawn pixels that lie outside their rank's footprint and so
           would not be composited (a full pass over each rank's image), and warn the first time.
@@ -57,6 +141,50 @@
         <SimpleDoubleInformationHelper />
         <Documentation>
           Seconds the last composited frame took on its slowest rank.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastScheduleTime"
+                            command="GetLastScheduleTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent computing its schedule
+          (footprints, spans, assignment); SLIC's phase, 0 for the other algorithms.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastExchangeTime"
+                            command="GetLastExchangeTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent sending and receiving the
+          pieces to blend, waits included.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastBlendTime"
+                            command="GetLastBlendTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent blending.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="LastCollectTime"
+                            command="GetLastCollectTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Seconds the slowest rank of the last composited frame spent sending results to the
+          host and assembling the final image. The four phases add up to at most
+          LastCompositeTime, which also holds the frame's agreement between the ranks.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -163,6 +291,46 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="AssignmentRuleInfo"
+                         command="GetAssignmentRule"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The assignment rule the server's view holds, which a refused value leaves as it was.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadixKInfo"
+                         command="GetRadixK"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The radix-k k the server's view holds.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="CompressionInfo"
+                         command="GetCompression"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The compression the server's view holds.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MarginPixelsInfo"
+                         command="GetMarginPixels"
+                         information_only="1"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The footprint margin the server's view holds.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="CompositesInParallel"
                          command="GetCompositesInParallel"
                          information_only="1"
@@ -173,5 +341,98 @@
         </Documentation>
       </IntVectorProperty>
     </SLICRenderViewProxy>
+  </ProxyGroup>
+  <ProxyGroup name="settings">
+    <SettingsProxy name="SLIC"
+                   label="SLIC"
+                   processes="client">
+      <Documentation short_help="Defaults of new SLIC Render Views.">
+        The compositing options new SLIC Render Views start with (Edit > Settings > SLIC in the
+        GUI). A view follows each of them until that property is set on the view itself.
+      </Documentation>
+
+      <IntVectorProperty name="CompositingAlgorithm"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="SLIC" />
+          <Entry value="1" text="BinarySwap" />
+          <Entry value="2" text="DirectSend" />
+          <Entry value="3" text="RadixK" />
+        </EnumerationDomain>
+        <Documentation>
+          The CompositingAlgorithm new SLIC Render Views start with; the view's CompositingAlgorithm says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ActivePixelEncoding"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The ActivePixelEncoding new SLIC Render Views start with; the view's ActivePixelEncoding says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AssignmentRule"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper" />
+          <Entry value="1" text="HostAware" />
+        </EnumerationDomain>
+        <Documentation>
+          The AssignmentRule new SLIC Render Views start with; the view's AssignmentRule says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RadixK"
+                         number_of_elements="1"
+                         default_values="8">
+        <IntRangeDomain name="range" min="2" />
+        <Documentation>
+          The RadixK new SLIC Render Views start with; the view's RadixK says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Compression"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="LZ4" />
+          <Entry value="2" text="Zstd" />
+          <Entry value="3" text="Auto" />
+        </EnumerationDomain>
+        <Documentation>
+          The Compression new SLIC Render Views start with; the view's Compression says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MarginPixels"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          The MarginPixels new SLIC Render Views start with; the view's MarginPixels says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FootprintCheck"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The FootprintCheck new SLIC Render Views start with; the view's FootprintCheck says
+          what it does.
+        </Documentation>
+      </IntVectorProperty>
+    </SettingsProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -3,18 +3,21 @@
 #include "vtkBinarySwapCompositer.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkCompositedSynchronizedRenderers.h"
 #include "vtkDirectSendCompositer.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLogger.h"
 #include "vtkPVRenderViewDataDeliveryManager.h"
 #include "vtkPVRenderViewSettings.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkRadixKCompositer.h"
 #include "vtkRenderer.h"
 #include "vtkSLICCompositer.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +72,31 @@ const char* algorithmName(int algorithm)
     default: return nullptr;
   }
 }
+
+const char* assignmentRuleName(int rule)
+{
+  switch (rule)
+  {
+    case vtkSLICRenderView::PAPER: return "Paper";
+    case vtkSLICRenderView::HOST_AWARE: return "HostAware";
+    default: return nullptr;
+  }
+}
+
+const char* compressionName(int compression)
+{
+  switch (compression)
+  {
+    case vtkSLICStrategyCompositer::COMPRESSION_OFF: return "Off";
+    case vtkSLICStrategyCompositer::COMPRESSION_LZ4: return "LZ4";
+    case vtkSLICStrategyCompositer::COMPRESSION_ZSTD: return "Zstd";
+    case vtkSLICStrategyCompositer::COMPRESSION_AUTO: return "Auto";
+    default: return nullptr;
+  }
+}
+
+// The Timer Log's and the log's name of the compositing, and of its scope in the log.
+const char* const CompositeEvent = "SLIC composite";
 }
 
 vtkSLICRenderView* vtkSLICRenderView::New()
@@ -106,11 +134,42 @@ bool vtkSLICRenderView::GetCompositesInParallel()
 void vtkSLICRenderView::InstallCompositer()
 {
   this->Compositer = newCompositer(this->CompositingAlgorithm);
-  this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
-  this->Compositer->SetFootprintCheck(this->FootprintCheck);
+  this->ConfigureCompositer();
+  this->Compositer->AddObserver(vtkCommand::StartEvent, this, &vtkSLICRenderView::CompositingStarted);
+  this->Compositer->AddObserver(vtkCommand::EndEvent, this, &vtkSLICRenderView::CompositingEnded);
   if (vtkCompositedSynchronizedRenderers* compositing = this->GetParallelCompositing())
   {
     compositing->SetCompositer(this->Compositer);
+  }
+}
+
+// Every option, on whichever compositer is installed; the compositer rebuilds its strategy only
+// when one of them changed.
+void vtkSLICRenderView::ConfigureCompositer()
+{
+  this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
+  this->Compositer->SetFootprintCheck(this->FootprintCheck);
+  this->Compositer->SetMarginPixels(this->MarginPixels);
+  this->Compositer->SetCompression(this->Compression);
+  if (auto* slic = vtkSLICCompositer::SafeDownCast(this->Compositer))
+  {
+    slic->SetHostAware(this->AssignmentRule == HOST_AWARE);
+  }
+  if (auto* radixK = vtkRadixKCompositer::SafeDownCast(this->Compositer))
+  {
+    radixK->SetRadixK(this->RadixK);
+  }
+}
+
+// A value Accepts let through: kept, and handed to the compositer.
+template <typename Setting>
+void vtkSLICRenderView::Change(Setting& setting, int value)
+{
+  if (Setting(value) != setting)
+  {
+    setting = Setting(value);
+    this->ConfigureCompositer();
+    this->Modified();
   }
 }
 
@@ -149,31 +208,53 @@ void vtkSLICRenderView::SetCompositingAlgorithm(int algorithm)
   }
 }
 
+void vtkSLICRenderView::SetAssignmentRule(int rule)
+{
+  if (this->Accepts("AssignmentRule", rule, assignmentRuleName(rule) != nullptr, "Paper (0), HostAware (1)"))
+  {
+    this->Change(this->AssignmentRule, rule);
+  }
+}
+
+// The compositer would fail every frame with k below 2; refused here instead, on every rank.
+void vtkSLICRenderView::SetRadixK(int k)
+{
+  if (this->Accepts("RadixK", k, k >= 2, "2, 3, 4, ..."))
+  {
+    this->Change(this->RadixK, k);
+  }
+}
+
+void vtkSLICRenderView::SetMarginPixels(int pixels)
+{
+  if (this->Accepts("MarginPixels", pixels, pixels >= 0, "0, 1, 2, ..."))
+  {
+    this->Change(this->MarginPixels, pixels);
+  }
+}
+
+void vtkSLICRenderView::SetCompression(int compression)
+{
+  if (this->Accepts("Compression", compression, compressionName(compression) != nullptr,
+        "Off (0), LZ4 (1), Zstd (2), Auto (3)"))
+  {
+    this->Change(this->Compression, compression);
+  }
+}
+
 void vtkSLICRenderView::SetActivePixelEncoding(int encode)
 {
-  if (!this->Accepts("ActivePixelEncoding", encode, encode == 0 || encode == 1, "0, 1"))
+  if (this->Accepts("ActivePixelEncoding", encode, encode == 0 || encode == 1, "0, 1"))
   {
-    return;
-  }
-  if (bool(encode) != this->ActivePixelEncoding)
-  {
-    this->ActivePixelEncoding = encode;
-    this->Compositer->SetActivePixelEncoding(this->ActivePixelEncoding);
-    this->Modified();
+    this->Change(this->ActivePixelEncoding, encode);
   }
 }
 
 void vtkSLICRenderView::SetFootprintCheck(int check)
 {
-  if (!this->Accepts("FootprintCheck", check, check == 0 || check == 1, "0, 1"))
+  if (this->Accepts("FootprintCheck", check, check == 0 || check == 1, "0, 1"))
   {
-    return;
-  }
-  if (bool(check) != this->FootprintCheck)
-  {
-    this->FootprintCheck = check;
-    this->Compositer->SetFootprintCheck(this->FootprintCheck);
-    this->Modified();
+    this->Change(this->FootprintCheck, check);
   }
 }
 
@@ -288,11 +369,68 @@ const char* vtkSLICRenderView::GetLastCompositingError()
   return this->Compositer->GetLastError();
 }
 
+double vtkSLICRenderView::GetLastScheduleTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::SCHEDULE_PHASE);
+}
+
+double vtkSLICRenderView::GetLastExchangeTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::EXCHANGE_PHASE);
+}
+
+double vtkSLICRenderView::GetLastBlendTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::BLEND_PHASE);
+}
+
+double vtkSLICRenderView::GetLastCollectTime()
+{
+  return this->Compositer->GetSlowestRankPhaseTime(vtkSLICStrategyCompositer::COLLECT_PHASE);
+}
+
+// The compositing runs inside vtkCompositedSynchronizedRenderers, out of this view's reach: the
+// compositer's start and end events bracket it, for the Timer Log and for ParaView's rendering log.
+void vtkSLICRenderView::CompositingStarted()
+{
+  vtkTimerLog::MarkStartEvent(CompositeEvent);
+  vtkVLogStartScopeF(PARAVIEW_LOG_RENDERING_VERBOSITY(), CompositeEvent, "%s: %s (%s)", this->GetLogName().c_str(),
+    CompositeEvent, algorithmName(this->CompositingAlgorithm));
+}
+
+// The phases interleave inside the strategy (SLIC blends between receives), so they are entered
+// afterwards with their measured times, this rank's own, inside the compositing's entry.
+void vtkSLICRenderView::CompositingEnded()
+{
+  const int status = this->Compositer->GetLastFrameStatus();
+  if (status != vtkSLICStrategyCompositer::FAILED)
+  {
+    for (int phase = 0; phase < vtkSLICStrategyCompositer::NUMBER_OF_PHASES; ++phase)
+    {
+      const std::string event = std::string("SLIC ") + vtkSLICStrategyCompositer::GetPhaseName(phase);
+      const double seconds = this->Compositer->GetPhaseTime(phase);
+      vtkTimerLog::InsertTimedEvent(event.c_str(), seconds, 0);
+      vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "%s: %s %.6f s on this rank, %.6f s on the slowest (rank %d)",
+        this->GetLogName().c_str(), event.c_str(), seconds, this->Compositer->GetSlowestRankPhaseTime(phase),
+        this->Compositer->GetSlowestRank());
+    }
+  }
+  vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "%s: %s status %d, %llu bytes sent by all ranks, %.6f s",
+    this->GetLogName().c_str(), CompositeEvent, status,
+    static_cast<unsigned long long>(this->Compositer->GetBytesSentTotal()), this->Compositer->GetCompositeTime());
+  vtkLogEndScope(CompositeEvent);
+  vtkTimerLog::MarkEndEvent(CompositeEvent);
+}
+
 void vtkSLICRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CompositingAlgorithm: " << algorithmName(this->CompositingAlgorithm) << "\n";
   os << indent << "ActivePixelEncoding: " << this->ActivePixelEncoding << "\n";
   os << indent << "FootprintCheck: " << this->FootprintCheck << "\n";
+  os << indent << "AssignmentRule: " << assignmentRuleName(this->AssignmentRule) << "\n";
+  os << indent << "RadixK: " << this->RadixK << "\n";
+  os << indent << "MarginPixels: " << this->MarginPixels << "\n";
+  os << indent << "Compression: " << compressionName(this->Compression) << "\n";
   os << indent << "CompositesInParallel: " << this->GetCompositesInParallel() << "\n";
 }
