@@ -16,8 +16,9 @@ namespace slic
 
 struct StrategyOptions
 {
-  // slic. Host-aware by default: never more bytes into the host than the paper's rule, and fewer
-  // in total (Benchmarks.md); the paper's rule stays for the study.
+  // slic. Host-aware by default: never more bytes into the host than the paper's rule, which it
+  // trades for a fraction of a percent more in total (Benchmarks.md); the paper's rule stays for
+  // the study.
   AssignmentRule assignment = AssignmentRule::HostAware;
   bool activePixels = false; // send only non-background pixels (run-length encoded)
   int radixK = 8;            // radix-k's largest round; at least 2

@@ -22,8 +22,9 @@ public:
 
   ///@{
   /**
-   * Let the host composite every two-rank overlap span it covers, and no larger one: fewer bytes
-   * in total, never more into the host. Default on; off is the paper's assignment rule.
+   * Let the host composite every two-rank overlap span it covers, and no larger one: never more
+   * bytes into the host than the paper's rule, for a little more in total. Default on; off is the
+   * paper's assignment rule.
    */
   vtkSetMacro(HostAware, bool);
   vtkGetMacro(HostAware, bool);
