@@ -85,3 +85,22 @@ add_test(NAME paraview.catalyst.np3
           --mpiexec ${MPIEXEC_EXECUTABLE} --python /usr/bin/python3 --plugin ${plugin} --out ${out}/catalyst-np3)
 set_tests_properties(paraview.catalyst.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   PASS_REGULAR_EXPRESSION "catalyst: all checks passed" RUN_SERIAL ON ${preflags_environment} ${skip})
+
+# The GUI as a person uses it (label gui): paraview, Debian's Qt client, connected to pvserver on
+# 3 ranks with the plugin on both sides through PV_PLUGIN_PATH, shows the CT as a volume in a SLIC
+# Render View; a real mouse drag (xdotool) rotates it; the GUI's camera after the drag must differ
+# from the one before, and the SLIC image for it must match RenderView's on the same server
+# (check_gui_drag.py, gui_drag_scene.py). It runs on an X server of its own, because it moves the
+# pointer and types; it skips only where Qt's platform plugin cannot start.
+find_program(SLIC_PARAVIEW paraview REQUIRED)
+find_program(SLIC_XVFB_RUN xvfb-run)
+set(own_display)
+if(SLIC_XVFB_RUN)
+  set(own_display ${SLIC_XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24")
+endif()
+add_test(NAME paraview.gui.drag
+  COMMAND ${own_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gui_drag.py --ranks 3
+          --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --paraview ${SLIC_PARAVIEW}
+          --plugin ${plugin} --data ${ct} --out ${out}/gui-drag)
+set_tests_properties(paraview.gui.drag PROPERTIES LABELS "paraview;gui" TIMEOUT 420 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "gui drag: .*all checks passed" RUN_SERIAL ON ${preflags_environment} ${skip})

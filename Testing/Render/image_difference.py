@@ -31,18 +31,22 @@ def load_png(path):
     return read_png(path)[1]
 
 
-def write_difference(a_path, b_path, path, gain=8):
-    """|a - b| x gain as a PNG, to see where two images differ."""
-    (dims, a), (_, b) = read_png(a_path), read_png(b_path)
+def write_png(dims, pixels, path):
+    """Pixels as read_png gives them (an N x 3 array, bottom row first) into a PNG."""
     image = vtkImageData()
     image.SetDimensions(dims)
-    diff = (abs(a - b) * gain).clip(0, 255).astype("uint8")
-    image.GetPointData().SetScalars(numpy_to_vtk(diff, deep=True))
+    image.GetPointData().SetScalars(numpy_to_vtk(pixels.astype("uint8"), deep=True))
     writer = vtkPNGWriter()
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.Write()
     return path
+
+
+def write_difference(a_path, b_path, path, gain=8):
+    """|a - b| x gain as a PNG, to see where two images differ."""
+    (dims, a), (_, b) = read_png(a_path), read_png(b_path)
+    return write_png(dims, (abs(a - b) * gain).clip(0, 255), path)
 
 
 def difference(a, b):
