@@ -45,7 +45,10 @@ bool anyVisible(const ConstImageView& image)
 // shows: the contract is that the host's result receives the whole final image.
 void poison(const ImageView& image)
 {
-  std::memset(image.color, 0x5a, image.colorBytes);
+  if (image.color)
+  {
+    std::memset(image.color, 0x5a, image.colorBytes);
+  }
   if (image.depth)
   {
     std::fill(image.depth, image.depth + image.depthCount, 0.375f);
