@@ -1,7 +1,5 @@
 #include "strategy/CompressionChoice.h"
 
-#include <algorithm>
-
 namespace slic
 {
 namespace

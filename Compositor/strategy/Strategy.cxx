@@ -6,8 +6,6 @@
 #include "strategy/ReferenceStrategy.h"
 #include "strategy/SLICStrategy.h"
 
-#include <algorithm>
-#include <cstring>
 #include <stdexcept>
 
 namespace slic
@@ -155,16 +153,6 @@ std::unique_ptr<Strategy> createStrategy(
   const std::string& name, Communicator& communicator, const StrategyOptions& options)
 {
   return createStrategy(algorithmNamed(name), communicator, options);
-}
-
-void clearToBackground(const ImageView& result, CompositeMode mode)
-{
-  const size_t pixels = size_t(result.pixelCount());
-  std::memset(result.color, 0, pixels * colorBytesPerPixel(result.format));
-  if (mode == CompositeMode::ZBuffer)
-  {
-    std::fill(result.depth, result.depth + pixels, 1.0f);
-  }
 }
 
 } // namespace slic

@@ -120,7 +120,4 @@ Algorithm algorithmNamed(const std::string& name);
 std::unique_ptr<Strategy> createStrategy(
   const std::string& name, Communicator& communicator, const StrategyOptions& options = {});
 
-// Sets every pixel of the host's result to background before spans are written into it.
-void clearToBackground(const ImageView& result, CompositeMode mode);
-
 } // namespace slic

@@ -95,8 +95,11 @@ const char* compressionName(int compression)
   }
 }
 
-// The Timer Log's and the log's name of the compositing, and of its scope in the log.
+// The Timer Log's and the log's name of the compositing, and of its scope in the log; and of its
+// phases, in vtkSLICStrategyCompositer::Phases order.
 const char* const CompositeEvent = "SLIC composite";
+const char* const PhaseEvents[vtkSLICStrategyCompositer::NUMBER_OF_PHASES] = { "SLIC schedule", "SLIC exchange",
+  "SLIC blend", "SLIC collect" };
 }
 
 vtkSLICRenderView* vtkSLICRenderView::New()
@@ -407,11 +410,10 @@ void vtkSLICRenderView::CompositingEnded()
   {
     for (int phase = 0; phase < vtkSLICStrategyCompositer::NUMBER_OF_PHASES; ++phase)
     {
-      const std::string event = std::string("SLIC ") + vtkSLICStrategyCompositer::GetPhaseName(phase);
       const double seconds = this->Compositer->GetPhaseTime(phase);
-      vtkTimerLog::InsertTimedEvent(event.c_str(), seconds, 0);
+      vtkTimerLog::InsertTimedEvent(PhaseEvents[phase], seconds, 0);
       vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "%s: %s %.6f s on this rank, %.6f s on the slowest (rank %d)",
-        this->GetLogName().c_str(), event.c_str(), seconds, this->Compositer->GetSlowestRankPhaseTime(phase),
+        this->GetLogName().c_str(), PhaseEvents[phase], seconds, this->Compositer->GetSlowestRankPhaseTime(phase),
         this->Compositer->GetSlowestRank());
     }
   }
