@@ -6,9 +6,11 @@
 Built the way VTK's own parallel applications are. Every rank renders its k-d block of the volume
 (parallel_volume.py's BlockRenderer) in its own vtkRenderWindow. vtkSynchronizedRenderWindows
 ties the windows together: a render of rank 0's window makes every other rank render through the
-controller's RMI loop (ProcessRMIs), with rank 0's window size. vtkCompositedSynchronizedRenderers
-sends rank 0's camera to the others before each render and, after it, hands every rank's image to
-a vtkSLICCompositer in ordered mode, which blends them front to back into rank 0's window. Rank 0
+controller's RMI loop (ProcessRMIs), with rank 0's window size. vtkSLICSynchronizedRenderers (a
+vtkCompositedSynchronizedRenderers that reads back no depth for ordered compositing and allocates
+nothing per frame) sends rank 0's camera to the others before each render and, after it, hands
+every rank's image to a vtkSLICCompositer in ordered mode, which blends them front to back into
+rank 0's window. Rank 0
 takes the mouse and keyboard through a vtkRenderWindowInteractor (trackball camera); 'q' or
 closing the window ends it, and rank 0 then breaks every rank's RMI loop.
 
@@ -27,8 +29,8 @@ import parallel_volume as pv  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkCommand  # noqa: E402
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera  # noqa: E402
 from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor  # noqa: E402
-from vtkmodules.vtkRenderingParallel import (vtkCompositedSynchronizedRenderers,  # noqa: E402
-                                             vtkSynchronizedRenderWindows)
+import slic  # noqa: E402
+from vtkmodules.vtkRenderingParallel import vtkSynchronizedRenderWindows  # noqa: E402
 import vtkmodules.vtkRenderingUI  # noqa: E402,F401  (the X interactor)
 
 WINDOW_IDENTIFIER = 1  # any id but 0, the same on every rank: it names the window in the RMI
@@ -86,7 +88,7 @@ def synchronize_windows(controller, window):
 
 def synchronize_renderers(controller, renderer, compositer):
     """Rank 0's camera to every rank before each render; every image to the compositer after it."""
-    renderers = vtkCompositedSynchronizedRenderers()
+    renderers = slic.vtkSLICSynchronizedRenderers()
     renderers.SetRenderer(renderer)
     renderers.SetParallelController(controller)
     renderers.SetCompositer(compositer)

@@ -19,15 +19,26 @@ paraview_client_documentation(
 # without these a changed XML would leave the pages and the .qch as they were.
 add_custom_command(OUTPUT ${help_pages}/SLIC_view_help.xslt APPEND DEPENDS ${help_xml})
 
+# The plugin's RenderView is ParaView's, with vtkSLICOrIceTRenderView as its class: copied from the
+# installed ParaView by its own pvpython (render_view_definition.py says why).
+find_program(SLIC_PVPYTHON pvpython REQUIRED)
+set(render_view_xml ${CMAKE_CURRENT_BINARY_DIR}/RenderView.xml)
+add_custom_command(OUTPUT ${render_view_xml}
+  COMMAND ${SLIC_PVPYTHON} --no-mpi ${CMAKE_CURRENT_SOURCE_DIR}/render_view_definition.py ${render_view_xml}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render_view_definition.py
+  COMMENT "Copying ParaView's RenderView definition for the SLIC plugin")
+
 paraview_add_plugin(SLIC
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   MODULES SLIC::RenderView
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/RenderView/vtk.module"
-  SERVER_MANAGER_XML SLICRenderView.xml
+  SERVER_MANAGER_XML SLICRenderView.xml ${render_view_xml}
   XML_DOCUMENTATION ON
   DOCUMENTATION_DIR ${help_pages}
   DOCUMENTATION_DEPENDENCIES SLIC_view_help)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paraview_help/SLIC.qch APPEND
   DEPENDS ${help_pages}/SLIC_view_help.xslt)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paraview_help/SLIC_doc.xslt APPEND
+  DEPENDS ${render_view_xml})

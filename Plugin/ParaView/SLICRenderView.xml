@@ -345,13 +345,30 @@
   <ProxyGroup name="settings">
     <SettingsProxy name="SLIC"
                    label="SLIC"
-                   processes="client">
-      <Documentation short_help="Defaults of new SLIC Render Views.">
-        The compositing options new SLIC Render Views start with (Edit > Settings > SLIC in the
-        GUI). A view follows each of them until that property is set on the view itself.
+                   class="vtkSLICSettings"
+                   processes="client|dataserver|renderserver">
+      <Documentation short_help="SLIC for every render view, and the defaults of new SLIC Render Views.">
+        Whether ParaView's Render View composites with SLIC, and the compositing options new SLIC
+        Render Views start with (Edit > Settings > SLIC in the GUI). A SLIC Render View follows
+        each option until that property is set on the view itself; a Render View composited with
+        SLIC follows them all.
       </Documentation>
 
+      <IntVectorProperty name="CompositeEveryRenderViewWithSLIC"
+                         label="Composite Every Render View With SLIC"
+                         command="SetCompositeEveryRenderView"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Render Views made while this is on composite with SLIC instead of IceT, with the options
+          below, so that state files, Python traces and Catalyst scripts that make a Render View
+          use SLIC unchanged. Views already made keep what they were made with.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="CompositingAlgorithm"
+                         command="SetCompositingAlgorithm"
                          number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
@@ -361,22 +378,24 @@
           <Entry value="3" text="RadixK" />
         </EnumerationDomain>
         <Documentation>
-          The CompositingAlgorithm new SLIC Render Views start with; the view's CompositingAlgorithm says
-          what it does.
+          The CompositingAlgorithm new SLIC Render Views start with (the view's CompositingAlgorithm says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="ActivePixelEncoding"
+                         command="SetActivePixelEncoding"
                          number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          The ActivePixelEncoding new SLIC Render Views start with; the view's ActivePixelEncoding says
-          what it does.
+          The ActivePixelEncoding new SLIC Render Views start with (the view's ActivePixelEncoding says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="AssignmentRule"
+                         command="SetAssignmentRule"
                          number_of_elements="1"
                          default_values="1">
         <EnumerationDomain name="enum">
@@ -384,22 +403,24 @@
           <Entry value="1" text="HostAware" />
         </EnumerationDomain>
         <Documentation>
-          The AssignmentRule new SLIC Render Views start with; the view's AssignmentRule says
-          what it does.
+          The AssignmentRule new SLIC Render Views start with (the view's AssignmentRule says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="RadixK"
+                         command="SetRadixK"
                          number_of_elements="1"
                          default_values="8">
         <IntRangeDomain name="range" min="2" />
         <Documentation>
-          The RadixK new SLIC Render Views start with; the view's RadixK says
-          what it does.
+          The RadixK new SLIC Render Views start with (the view's RadixK says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="Compression"
+                         command="SetCompression"
                          number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
@@ -409,28 +430,30 @@
           <Entry value="3" text="Auto" />
         </EnumerationDomain>
         <Documentation>
-          The Compression new SLIC Render Views start with; the view's Compression says
-          what it does.
+          The Compression new SLIC Render Views start with (the view's Compression says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="MarginPixels"
+                         command="SetMarginPixels"
                          number_of_elements="1"
                          default_values="1">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          The MarginPixels new SLIC Render Views start with; the view's MarginPixels says
-          what it does.
+          The MarginPixels new SLIC Render Views start with (the view's MarginPixels says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="FootprintCheck"
+                         command="SetFootprintCheck"
                          number_of_elements="1"
                          default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
-          The FootprintCheck new SLIC Render Views start with; the view's FootprintCheck says
-          what it does.
+          The FootprintCheck new SLIC Render Views start with (the view's FootprintCheck says
+          what it does), and the one of Render Views composited with SLIC.
         </Documentation>
       </IntVectorProperty>
     </SettingsProxy>

@@ -109,10 +109,33 @@ set_tests_properties(paraview.help PROPERTIES LABELS paraview PASS_REGULAR_EXPRE
 # the defaults of new SLIC Render Views, on 2 pvbatch ranks.
 add_test(NAME paraview.settings.np2
   COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${SLIC_MPIEXEC_PREFLAGS}
-          ${SLIC_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_settings.py
+          ${SLIC_PVBATCH} --force-offscreen-rendering --dr ${CMAKE_CURRENT_SOURCE_DIR}/check_settings.py
           --plugin ${plugin} --data ${ct})
 set_tests_properties(paraview.settings.np2 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
   PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
+
+# ParaView's RenderView composited with SLIC by the settings' switch (CompositeEveryRenderViewWithSLIC)
+# on 3 pvbatch ranks, against RenderViews made with it off; each rank's rendering log says which
+# compositing ran. --dr: pvbatch would otherwise save the changed settings into the user's own.
+add_test(NAME paraview.every_render_view.np3
+  COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
+          ${SLIC_PVBATCH} --force-offscreen-rendering --dr -l ${out}/every-render-view-np3/render.log,INFO
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_every_render_view.py --plugin ${plugin} --data ${ct}
+          --log ${out}/every-render-view-np3/render.log --out ${out}/every-render-view-np3)
+set_tests_properties(paraview.every_render_view.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  ENVIRONMENT PARAVIEW_LOG_RENDERING_VERBOSITY=INFO
+  PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
+
+# Scripts that never name SLIC, on 3 ranks with the plugin from PV_PLUGIN_PATH: a Python trace and
+# its state file in pvbatch, switched by a user settings file of the test's own (HOME), and the
+# Catalyst example with RenderView, switched by SLIC_COMPOSITE_EVERY_RENDER_VIEW, also set on one
+# rank only (check_unchanged_scripts.py).
+add_test(NAME paraview.unchanged_scripts.np3
+  COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_unchanged_scripts.py --ranks 3
+          --mpiexec ${MPIEXEC_EXECUTABLE} --pvbatch ${SLIC_PVBATCH} --python /usr/bin/python3 --plugin ${plugin}
+          --data ${ct} --out ${out}/unchanged-scripts-np3)
+set_tests_properties(paraview.unchanged_scripts.np3 PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "unchanged scripts: all checks passed" RUN_SERIAL ON ${preflags_environment} ${skip})
 
 # The GUI as a person uses it (label gui): paraview, Debian's Qt client, connected to pvserver on
 # 3 ranks with the plugin on both sides through PV_PLUGIN_PATH, shows the CT as a volume in a SLIC

@@ -36,7 +36,13 @@ def open_ct(path):
     return reader
 
 
-def new_view(kind):
+def new_view(kind, reference=True):
+    """A view of the tests' size; RenderView is their IceT reference unless reference is False."""
+    if kind == "RenderView" and reference:
+        settings = simple.GetSettingsProxy("SLIC")
+        if settings is not None and settings.CompositeEveryRenderViewWithSLIC:
+            raise RuntimeError("RenderView is the tests' IceT reference, but the SLIC settings composite every"
+                               " render view with SLIC (the user's settings? pvbatch --dr skips them)")
     view = simple.CreateView(kind)
     view.ViewSize = SIZE
     view.OrientationAxesVisibility = 0

@@ -6,8 +6,8 @@ interactor events on rank 0, against the one-rank serial render. Under mpiexec a
         Testing/Render/check_parallel_render_window.py --data build/Data [--out DIR]
 
 Every rank builds the example's window: its block of the CT, vtkSynchronizedRenderWindows,
-vtkCompositedSynchronizedRenderers with a vtkSLICCompositer in ordered mode (footprint check on).
-The other ranks serve rank 0's renders in the controller's RMI loop. Rank 0 drives a
+vtkSLICSynchronizedRenderers (a vtkCompositedSynchronizedRenderers) with a vtkSLICCompositer in
+ordered mode (footprint check on). The other ranks serve rank 0's renders in the controller's RMI loop. Rank 0 drives a
 vtkRenderWindowInteractor (trackball camera) with the events a user's mouse makes: GESTURES, ten
 camera changes (drags that rotate, pan and spin, wheel clicks that zoom), each rendering at every
 move. After each one rank 0 reads its window, the composited image, and compares it with its own

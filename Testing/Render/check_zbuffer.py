@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Z-buffer regression: an opaque scene through vtkCompositedSynchronizedRenderers and through
-vtkCompositeRenderManager, both unchanged, with each SLIC compositer set by SetCompositer. Under
-mpiexec and an X server.
+vtkCompositeRenderManager, both unchanged, with each SLIC compositer set by SetCompositer, and
+through SLIC's own vtkSLICSynchronizedRenderers (which reads the depth back into an array it
+keeps). Under mpiexec and an X server.
 
 Every rank extracts its block of the CT volume and contours the bone (an opaque isosurface that
 writes depth). Rank 0 drives the synchronized render windows; each render composites by depth
@@ -17,6 +18,7 @@ from mpi4py import MPI
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Documentation", "Examples"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import parallel_volume as pv  # noqa: E402
+import slic  # noqa: E402
 from image_difference import load_png  # noqa: E402
 from render_check import as_rgb, compare, environment_ready, parse_arguments  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray  # noqa: E402
@@ -53,8 +55,9 @@ def bone_scene(block, width, height):
     return window, renderer
 
 
-# The two ways VTK composites a parallel render window, each given our compositer unchanged.
-DRIVERS = ["vtkCompositedSynchronizedRenderers", "vtkCompositeRenderManager"]
+# The two ways VTK composites a parallel render window, each given our compositer unchanged, and
+# SLIC's subclass of the first.
+DRIVERS = ["vtkCompositedSynchronizedRenderers", "vtkCompositeRenderManager", "vtkSLICSynchronizedRenderers"]
 
 
 class Driver:
@@ -75,7 +78,8 @@ def drive(driver, identifier, window, renderer, compositer, controller):
     windows.SetRenderWindow(window)
     windows.SetParallelController(controller)
     windows.SetIdentifier(identifier)
-    synchronized = vtkCompositedSynchronizedRenderers()
+    synchronized = (slic.vtkSLICSynchronizedRenderers() if driver == "vtkSLICSynchronizedRenderers"
+                    else vtkCompositedSynchronizedRenderers())
     synchronized.SetRenderer(renderer)
     synchronized.SetParallelController(controller)
     synchronized.SetCompositer(compositer)

@@ -1,2 +1,4 @@
 vtk_module_add_module(SLIC::RenderView
-  CLASSES vtkSLICCompositingInformation vtkSLICRenderView vtkSMSLICRenderViewProxy)
+  CLASSES vtkSLICCompositingInformation vtkSLICOrIceTRenderView vtkSLICRenderView vtkSLICSettings
+          vtkSMSLICRenderViewProxy
+  PRIVATE_CLASSES vtkSLICPVSynchronizedRenderer)

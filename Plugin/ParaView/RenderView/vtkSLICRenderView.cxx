@@ -12,8 +12,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPVLogger.h"
 #include "vtkPVRenderViewDataDeliveryManager.h"
-#include "vtkPVRenderViewSettings.h"
 #include "vtkPVSynchronizedRenderer.h"
+#include "vtkSLICPVSynchronizedRenderer.h"
 #include "vtkRadixKCompositer.h"
 #include "vtkRenderer.h"
 #include "vtkSLICCompositer.h"
@@ -25,27 +25,6 @@
 
 namespace
 {
-// vtkPVSynchronizedRenderer reads DisableIceT from the settings singleton while vtkPVRenderView's
-// constructor builds it, and only then chooses vtkCompositedSynchronizedRenderers over IceT. The
-// setting is on exactly while one SLIC view is constructed, so other views keep IceT.
-class IceTDisabledWhileAlive
-{
-public:
-  IceTDisabledWhileAlive()
-    : Settings(vtkPVRenderViewSettings::GetInstance())
-    , WasDisabled(Settings->GetDisableIceT())
-  {
-    this->Settings->SetDisableIceT(true);
-  }
-  ~IceTDisabledWhileAlive() { this->Settings->SetDisableIceT(this->WasDisabled); }
-  IceTDisabledWhileAlive(const IceTDisabledWhileAlive&) = delete;
-  IceTDisabledWhileAlive& operator=(const IceTDisabledWhileAlive&) = delete;
-
-private:
-  vtkPVRenderViewSettings* Settings;
-  bool WasDisabled;
-};
-
 vtkSmartPointer<vtkSLICStrategyCompositer> newCompositer(int algorithm)
 {
   switch (algorithm)
@@ -104,21 +83,36 @@ const char* const PhaseEvents[vtkSLICStrategyCompositer::NUMBER_OF_PHASES] = { "
 
 vtkSLICRenderView* vtkSLICRenderView::New()
 {
-  IceTDisabledWhileAlive noIceT;
-  auto* view = new vtkSLICRenderView;
+  auto* view = new vtkSLICRenderView(true);
   view->InitializeObjectBase();
   return view;
 }
 
-vtkSLICRenderView::vtkSLICRenderView()
+vtkSLICRenderView::vtkSLICRenderView(bool compositeWithSLIC)
 {
+  if (compositeWithSLIC)
+  {
+    this->ReplaceIceT();
+  }
   this->InstallCompositer();
   vtkSynchronizedRenderers* parallel = this->SynchronizedRenderers->GetParallelSynchronizer();
-  if (parallel && !this->GetParallelCompositing())
+  if (compositeWithSLIC && parallel && !this->GetParallelCompositing())
   {
     vtkErrorMacro("SLICRenderView expected a vtkCompositedSynchronizedRenderers but ParaView made a "
       << parallel->GetClassName() << "; this rank will not composite with SLIC");
   }
+}
+
+// vtkPVRenderView's constructor ends by initializing its synchronizer, with IceT on a parallel
+// server unless ParaView's process-wide DisableIceT setting is on. This view makes its own with
+// IceT disabled for it alone; nothing has used the first one yet, so nothing refers to it.
+void vtkSLICRenderView::ReplaceIceT()
+{
+  vtkSLICPVSynchronizedRenderer* synchronizer = vtkSLICPVSynchronizedRenderer::New();
+  synchronizer->InitializeWithoutIceT(this->GetSession());
+  this->SynchronizedRenderers->Delete();
+  this->SynchronizedRenderers = synchronizer;
+  this->SynchronizedRenderers->SetRenderer(this->GetRenderer());
 }
 
 vtkSLICRenderView::~vtkSLICRenderView() = default;
@@ -434,5 +428,7 @@ void vtkSLICRenderView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadixK: " << this->RadixK << "\n";
   os << indent << "MarginPixels: " << this->MarginPixels << "\n";
   os << indent << "Compression: " << compressionName(this->Compression) << "\n";
+  vtkSynchronizedRenderers* parallel = this->SynchronizedRenderers->GetParallelSynchronizer();
+  os << indent << "ParallelSynchronizer: " << (parallel ? parallel->GetClassName() : "(none)") << "\n";
   os << indent << "CompositesInParallel: " << this->GetCompositesInParallel() << "\n";
 }

@@ -10,7 +10,8 @@
  * On one rank, and on the client, there is nothing to composite: the view renders as
  * vtkPVRenderView does and the statistics stay zero.
  *
- * The server-manager proxy is SLICRenderView (Plugin/ParaView/SLICRenderView.xml).
+ * The server-manager proxy is SLICRenderView (Plugin/ParaView/SLICRenderView.xml). Its subclass
+ * vtkSLICOrIceTRenderView is ParaView's RenderView while the plugin is loaded.
  */
 #ifndef vtkSLICRenderView_h
 #define vtkSLICRenderView_h
@@ -170,7 +171,11 @@ public:
   bool GetCompositesInParallel();
 
 protected:
-  vtkSLICRenderView();
+  /**
+   * With compositeWithSLIC false the view composites with IceT exactly as vtkPVRenderView, and
+   * its compositer stays idle.
+   */
+  explicit vtkSLICRenderView(bool compositeWithSLIC);
   ~vtkSLICRenderView() override;
 
   void AboutToRenderOnLocalProcess(bool interactive) override;
@@ -180,6 +185,7 @@ private:
   void operator=(const vtkSLICRenderView&) = delete;
 
   vtkCompositedSynchronizedRenderers* GetParallelCompositing();
+  void ReplaceIceT();
   void InstallCompositer();
   void ConfigureCompositer();
   template <typename Setting>
