@@ -1,9 +1,37 @@
 #include "vtkSLICSynchronizedRenderers.h"
 
+#include "vtkCamera.h"
 #include "vtkFloatArray.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkRenderWindow.h"
 #include "vtkSLICCompositer.h"
 #include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+// Pixels past the margin that the rectangle keeps: this rank's camera and the host's, which SLIC
+// schedules with, may differ by up to 0.01 pixel, and the corners' projection rounds.
+const int RectanglePadding = 2;
+
+// The renderer's viewport in window pixels, [x0, y0, x1, y1] inclusive, as vtkRawImage::Capture
+// reads it.
+void viewportInPixels(vtkRenderer* renderer, int viewport[4])
+{
+  double fraction[4];
+  renderer->GetViewport(fraction);
+  const int* window = renderer->GetVTKWindow()->GetActualSize();
+  viewport[0] = static_cast<int>(window[0] * fraction[0]);
+  viewport[1] = static_cast<int>(window[1] * fraction[1]);
+  viewport[2] = static_cast<int>(window[0] * fraction[2]) - 1;
+  viewport[3] = static_cast<int>(window[1] * fraction[3]) - 1;
+}
+}
 
 vtkStandardNewMacro(vtkSLICSynchronizedRenderers);
 
@@ -50,6 +78,91 @@ bool vtkSLICSynchronizedRenderers::CompositeInPlace()
   compositer->SetController(this->ParallelController);
   compositer->CompositeBuffer(image.GetRawPtr(), depth, this->NoScratchColor, this->NoScratchDepth);
   return true;
+}
+
+// The colour, and of the footprint's rectangle only where SLIC reads no other pixel. A valid image
+// is the composited one (the client-server synchronizer asks for it on a server's root).
+vtkSynchronizedRenderers::vtkRawImage& vtkSLICSynchronizedRenderers::CaptureRenderedImage()
+{
+  int viewport[4], rectangle[4];
+  if (this->Image.IsValid() || this->CaptureDelegate || !this->Renderer || this->Renderer->GetSelector())
+  {
+    return this->Superclass::CaptureRenderedImage();
+  }
+  viewportInPixels(this->Renderer, viewport);
+  if (!this->FootprintRectangle(viewport, rectangle))
+  {
+    return this->Superclass::CaptureRenderedImage();
+  }
+  this->CaptureRectangle(viewport, rectangle);
+  return this->Image;
+}
+
+// [x0, x1) x [y0, y1) in image pixels, clipped to the image; false where the whole image is needed.
+bool vtkSLICSynchronizedRenderers::FootprintRectangle(const int viewport[4], int rectangle[4])
+{
+  auto* slic = vtkSLICCompositer::SafeDownCast(this->Compositer);
+  if (!slic || !slic->GetOrderedCompositing() || slic->GetFootprintCheck() || slic->GetDrawsOutsideBounds())
+  {
+    return false;
+  }
+  const double* bounds = slic->GetLocalBounds();
+  if (!(bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5]))
+  {
+    return false;
+  }
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  double low[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, high[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double point[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + (corner >> 2)], 1.0 };
+    const double depth = view->MultiplyDoublePoint(point)[2];
+    if (!camera->GetParallelProjection() && !(depth < 0.0))
+    {
+      return false; // at or behind the eye: the box's projection is not bounded by its corners'
+    }
+    this->Renderer->SetWorldPoint(point[0], point[1], point[2], 1.0);
+    this->Renderer->WorldToDisplay();
+    const double* display = this->Renderer->GetDisplayPoint();
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      low[axis] = std::min(low[axis], display[axis] - viewport[axis]);
+      high[axis] = std::max(high[axis], display[axis] - viewport[axis]);
+    }
+  }
+  const double pad = std::max(slic->GetMarginPixels(), 0) + RectanglePadding;
+  const double size[2] = { double(viewport[2] - viewport[0] + 1), double(viewport[3] - viewport[1] + 1) };
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    rectangle[2 * axis] = int(std::min(std::max(std::floor(low[axis]) - pad, 0.0), size[axis]));
+    rectangle[2 * axis + 1] = int(std::min(std::max(std::ceil(high[axis]) + pad, 0.0), size[axis]));
+  }
+  return true;
+}
+
+// Background (transparent black) everywhere but the rectangle, which is read back from the window.
+void vtkSLICSynchronizedRenderers::CaptureRectangle(const int viewport[4], const int rectangle[4])
+{
+  const int width = viewport[2] - viewport[0] + 1, height = viewport[3] - viewport[1] + 1;
+  this->Image.Resize(width, height, 4);
+  unsigned char* image = this->Image.GetRawPtr()->GetPointer(0);
+  std::memset(image, 0, size_t(width) * size_t(height) * 4);
+  const int columns = rectangle[1] - rectangle[0], rows = rectangle[3] - rectangle[2];
+  if (columns > 0 && rows > 0)
+  {
+    // front 0: the buffer the frame was drawn into, which is also the one vtkRawImage::Capture
+    // reads (byte for byte the same image, in pvbatch's offscreen windows and in on-screen ones).
+    this->Renderer->GetRenderWindow()->GetRGBACharPixelData(viewport[0] + rectangle[0], viewport[1] + rectangle[2],
+      viewport[0] + rectangle[1] - 1, viewport[1] + rectangle[3] - 1, 0, this->Rectangle);
+    const unsigned char* read = this->Rectangle->GetPointer(0);
+    for (int row = 0; row < rows; ++row)
+    {
+      std::memcpy(image + 4 * (size_t(rectangle[2] + row) * width + rectangle[0]),
+        read + 4 * size_t(row) * columns, 4 * size_t(columns));
+    }
+  }
+  this->Image.MarkValid();
 }
 
 void vtkSLICSynchronizedRenderers::PrintSelf(ostream& os, vtkIndent indent)

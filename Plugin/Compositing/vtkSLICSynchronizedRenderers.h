@@ -10,6 +10,14 @@
  * (volumes, which write no depth) they need no depth either. This class reads back the colour,
  * and the depth only in z-buffer mode, into an array it keeps, and passes empty scratch.
  *
+ * With a vtkSLICCompositer in ordered mode it reads back only the rectangle that holds this
+ * rank's footprint (its LocalBounds projected by its own camera, dilated by MarginPixels and two
+ * more), and the rest of the image is background: SLIC composites no pixel outside the
+ * footprints, and its fallback, the reference strategy, then finds there what a rank that drew
+ * only inside its bounds has there. It reads the whole image back when that premise is not taken
+ * on trust or cannot hold: with FootprintCheck on (which counts drawn pixels outside the
+ * footprints), DrawsOutsideBounds, no LocalBounds, or a corner of them behind the camera.
+ *
  * With any other vtkCompositer it composites exactly as vtkCompositedSynchronizedRenderers.
  */
 #ifndef vtkSLICSynchronizedRenderers_h
@@ -35,16 +43,20 @@ protected:
 
   void MasterEndRender() override;
   void SlaveEndRender() override;
+  vtkRawImage& CaptureRenderedImage() override;
 
 private:
   vtkSLICSynchronizedRenderers(const vtkSLICSynchronizedRenderers&) = delete;
   void operator=(const vtkSLICSynchronizedRenderers&) = delete;
 
   bool CompositeInPlace();
+  bool FootprintRectangle(const int viewport[4], int rectangle[4]);
+  void CaptureRectangle(const int viewport[4], const int rectangle[4]);
 
   vtkNew<vtkFloatArray> Depth;                // kept between frames, resized only when the image is
   vtkNew<vtkUnsignedCharArray> NoScratchColor; // vtkCompositer's scratch, which SLIC's compositers
   vtkNew<vtkFloatArray> NoScratchDepth;        // never touch
+  vtkNew<vtkUnsignedCharArray> Rectangle;      // the footprint's pixels as read back, kept
 };
 
 #endif

@@ -16,7 +16,8 @@ How: every case builds the same camera in a RenderView and in a SLICRenderView s
 scene (the same start, the same operations: both cameras must come out bit-identical), saves both
 screenshots at the view size and compares them: at most 0.1% of pixels may differ by more than
 16 levels, and the SLIC view must report no compositing error (nor, where the plugin has its
-FootprintCheck, any pixel outside the footprints). A camera the other ranks would rebuild as
+FootprintCheck, any pixel outside the footprints). Odd cases of the single-pair scenes run with
+the check off, where each rank reads back only its footprint's rectangle. A camera the other ranks would rebuild as
 another view (elevations past the view up) has no right image, RenderView's included: such a
 case is replaced by a variant drawn from its own seed (random_scenes.settle).
 
@@ -226,6 +227,9 @@ def run_pair(results, pair, sources, scene, cases):
 
 def check_against_twin(results, case, icet, slic, bounds):
     case = results.settle(icet, case, bounds)
+    # Odd cases leave the check off: each rank then reads back only its footprint's rectangle
+    # (vtkSLICSynchronizedRenderers), and the comparison with RenderView proves nothing was lost.
+    slic.FootprintCheck = 0 if case["index"] % 2 else 1
     reference = rs.make_camera(icet, case, bounds)
     reference_path = save(icet, path_for(results, case, "icet"), case["size"])
     state = rs.make_camera(slic, case, bounds)

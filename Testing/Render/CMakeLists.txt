@@ -37,14 +37,21 @@ foreach(ranks 3 4)
     ENVIRONMENT "${python_path}" DEPENDS python.import ${skip})
 endforeach()
 
-# The parallel render window example (vtkSynchronizedRenderWindows, vtkCompositedSynchronizedRenderers
-# and SLIC in ordered mode) driven by interactor events on rank 0, against the serial render.
-add_test(NAME render.ParallelRenderWindow.np3
-  COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS} ${python}
-          ${CMAKE_CURRENT_SOURCE_DIR}/check_parallel_render_window.py --data ${CMAKE_BINARY_DIR}/Data
-          --out ${CMAKE_BINARY_DIR}/Testing/parallel_render_window-np3)
-set_tests_properties(render.ParallelRenderWindow.np3 PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
-  ENVIRONMENT "${python_path}" DEPENDS python.import ${skip})
+# The parallel render window example (vtkSynchronizedRenderWindows, vtkSLICSynchronizedRenderers
+# and SLIC in ordered mode) driven by interactor events on rank 0, against the serial render: with
+# the footprint check on, and off, where each rank reads back only its footprint's rectangle.
+foreach(check on off)
+  set(name render.ParallelRenderWindow.np3)
+  if(check STREQUAL "off")
+    set(name render.ParallelRenderWindow.np3.footprint_readback)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS} ${python}
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_parallel_render_window.py --data ${CMAKE_BINARY_DIR}/Data
+            --footprint-check ${check} --out ${CMAKE_BINARY_DIR}/Testing/parallel_render_window-np3-${check})
+  set_tests_properties(${name} PROPERTIES LABELS render TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "${python_path}" DEPENDS python.import ${skip})
+endforeach()
 
 foreach(ranks 1 2 3 4)
   add_test(NAME python.CompositerErrors.np${ranks}

@@ -7,7 +7,8 @@ interactor events on rank 0, against the one-rank serial render. Under mpiexec a
 
 Every rank builds the example's window: its block of the CT, vtkSynchronizedRenderWindows,
 vtkSLICSynchronizedRenderers (a vtkCompositedSynchronizedRenderers) with a vtkSLICCompositer in
-ordered mode (footprint check on). The other ranks serve rank 0's renders in the controller's RMI loop. Rank 0 drives a
+ordered mode, with the footprint check on, or off (--footprint-check off), when each rank reads
+back only the rectangle of its footprint. The other ranks serve rank 0's renders in the controller's RMI loop. Rank 0 drives a
 vtkRenderWindowInteractor (trackball camera) with the events a user's mouse makes: GESTURES, ten
 camera changes (drags that rotate, pan and spin, wheel clicks that zoom), each rendering at every
 move. After each one rank 0 reads its window, the composited image, and compares it with its own
@@ -53,6 +54,9 @@ def parse():
     parser.add_argument("--size", default="320x240", help="WxH of rank 0's window")
     parser.add_argument("--out", default="out/parallel_render_window", help="where a failing gesture writes PNGs")
     parser.add_argument("--timeout", type=int, default=480, help="seconds before a rank gives up as hung")
+    parser.add_argument("--footprint-check", choices=("on", "off"), default="on",
+                        help="on: prove the bounds hold what each rank drew; off: each rank reads back only"
+                             " its footprint's rectangle (vtkSLICSynchronizedRenderers)")
     args = parser.parse_args()
     args.width, args.height = (int(v) for v in args.size.split("x"))
     args.volume = os.path.join(args.data, "ct.vti")
@@ -222,7 +226,9 @@ def main():
     started = time.time()
     controller = pv.start_controller()
     parallel = prw.ParallelWindow(controller, args.volume, args.width, args.height)
-    parallel.compositer.FootprintCheckOn()  # every test proves the bounds hold what each rank drew
+    # On, the check proves the bounds hold what each rank drew; off, each rank reads back only its
+    # footprint's rectangle, which the serial render then proves.
+    parallel.compositer.SetFootprintCheck(args.footprint_check == "on")
     frames = record_frames(parallel)
     failures = run(parallel, args)
     per_rank = comm.gather(frames, root=0)
