@@ -23,6 +23,9 @@ Per measured frame, every time the maximum over ranks:
                for the slowest rank's render); slic_phases_s is that rank's four phases alone;
                IceT: ICET_COMPOSITE_TIME from the Timer Log (IceT's own compositing, its waits
                included, no readback)
+  *_min_s      the least over ranks of a rank's own compositing span (SLIC: its "SLIC composite"
+               Timer Log entry; IceT: its ICET_COMPOSITE_TIME): the rank that finished rendering
+               last waits for no one, so this is the compositing without the render's imbalance
 plus SLIC's phases (schedule, exchange, blend, collect) and bytes, IceT's ICET_RENDER_TIME (its
 draw callback, which renders and reads back), and the 1-minute load average at the run's start.
 One CSV row per frame (warm-up included, warmup=1); a progress line per run; a table at the end.
@@ -48,7 +51,8 @@ KINDS = {"slic": "SLICRenderView", "icet": "RenderView"}
 COLUMNS = ["label", "ranks", "width", "height", "dims", "view", "round", "frame", "warmup", "load1",
            "frame_s", "local_s", "composite_s", "readback_s", "compositer_s", "slic_rank_composite_s",
            "slic_phases_s", "slic_schedule_s", "slic_exchange_s", "slic_blend_s", "slic_collect_s", "slic_bytes",
-           "slic_status", "icet_render_s", "icet_blend_s", "icet_collect_s"]
+           "slic_status", "icet_render_s", "icet_blend_s", "icet_collect_s", "slic_rank_composite_min_s",
+           "icet_composite_min_s"]
 CONTROLLER = vtkMultiProcessController.GetGlobalController()
 RANK = CONTROLLER.GetLocalProcessId()
 START, END = 1, 2  # vtkTimerLog::StartEvent, EndEvent (the enum is not wrapped)
@@ -142,7 +146,9 @@ class Run:
                "icet_render_s": log.get("ICET_RENDER_TIME", 0.0), "icet_blend_s": log.get("ICET_BLEND_TIME", 0.0),
                "icet_collect_s": log.get("ICET_COLLECT_TIME", 0.0)}
         keys = sorted(row)
+        least = all_max([-row["slic_rank_composite_s"], -row["icet_composite"]])
         row = dict(zip(keys, all_max([row[k] for k in keys])))
+        row["slic_rank_composite_min_s"], row["icet_composite_min_s"] = -least[0], -least[1]
         row["composite_s"] = row["frame_s"] - row["local_s"]
         if self.kind == "slic":
             self.view.UpdatePropertyInformation()
@@ -212,20 +218,25 @@ def main():
                 rows += frames
                 med = {k: statistics.median(r[k] for r in frames)
                        for k in ("frame_s", "local_s", "composite_s", "readback_s", "compositer_s")}
+                med["least"] = statistics.median(least_composite(r) for r in frames)
                 say(f"[pv_frame_time] {args.label} np{ranks} {size}x{size} {kind} round {round_ + 1}: "
                     f"frame {med['frame_s']:.3f} s, local {med['local_s']:.3f}, composite {med['composite_s']:.3f}, "
-                    f"compositer {med['compositer_s']:.4f}, readback {med['readback_s']:.4f} "
+                    f"compositer {med['compositer_s']:.4f}, least rank's composite {med['least']:.4f}, readback {med['readback_s']:.4f} "
                     f"({len(frames)} frames, {time.monotonic() - began:.0f} s, load {load:.2f})")
     if out:
         out.close()
     table(rows, args.label, ranks)
 
 
+def least_composite(row):
+    return row["slic_rank_composite_min_s"] if row["view"] == "slic" else row["icet_composite_min_s"]
+
+
 def table(rows, label, ranks):
     """Medians per size, view and round; SLIC / IceT of the same round side by side."""
     say(f"\n{label}, {ranks} ranks: medians over measured frames (s); ratio = SLIC / IceT")
-    say("| size | round | view | frame | local | composite (frame - local) | share | compositer | readback |")
-    say("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    say("| size | round | view | frame | local | composite (frame - local) | share | compositer | least rank's composite | readback |")
+    say("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     keys = sorted({(r["width"], r["round"]) for r in rows})
     for width, round_ in keys:
         med = {}
@@ -235,12 +246,13 @@ def table(rows, label, ranks):
                 continue
             med[kind] = {k: statistics.median(r[k] for r in picked)
                          for k in ("frame_s", "local_s", "composite_s", "readback_s", "compositer_s")}
+            med[kind]["least"] = statistics.median(least_composite(r) for r in picked)
             m = med[kind]
             say(f"| {width}² | {round_} | {kind} | {m['frame_s']:.3f} | {m['local_s']:.3f} | {m['composite_s']:.3f} | "
-                f"{m['composite_s'] / m['frame_s']:.0%} | {m['compositer_s']:.4f} | {m['readback_s']:.4f} |")
+                f"{m['composite_s'] / m['frame_s']:.0%} | {m['compositer_s']:.4f} | {m['least']:.4f} | {m['readback_s']:.4f} |")
         if len(med) == 2:
             say(f"| {width}² | {round_} | ratio | {med['slic']['frame_s'] / med['icet']['frame_s']:.2f} | | "
-                f"{med['slic']['composite_s'] / med['icet']['composite_s']:.2f} | | | |")
+                f"{med['slic']['composite_s'] / med['icet']['composite_s']:.2f} | | | {med['slic']['least'] / med['icet']['least']:.2f} | |")
 
 
 if __name__ == "__main__":

@@ -65,9 +65,11 @@ if [ ! -e /run/slic-netemu ]; then
   "$netemu" up "$largest" 100mbit
   brought_up=yes
 fi
-say "X: Xvfb :$display, -nolisten tcp; from inside slic-n1:"
-ip netns exec slic-n1 xdpyinfo -display ":$display" | head -3 ||
-  say "X: cannot connect from inside a node namespace"
+if ip netns exec slic-n1 xdpyinfo -display ":$display" > "$out/xdpyinfo-n1.txt" 2>&1; then
+  say "X: Xvfb :$display (-nolisten tcp) reached from inside slic-n1: $(grep -m1 'vendor string' "$out/xdpyinfo-n1.txt")"
+else
+  say "X: cannot connect to :$display from inside slic-n1 ($(head -1 "$out/xdpyinfo-n1.txt"))"
+fi
 for n in "${ranks[@]}"; do
   job "$n" "$netemu" run "$n" -- -x DISPLAY -x LD_LIBRARY_PATH pvbatch "${args[@]}"
 done
