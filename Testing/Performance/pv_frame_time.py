@@ -195,6 +195,10 @@ def main():
     if RANK == 0 and args.csv:
         os.makedirs(os.path.dirname(os.path.abspath(args.csv)), exist_ok=True)
         new = not os.path.exists(args.csv)
+        if not new:
+            with open(args.csv) as existing:
+                if existing.readline().strip() != ",".join(COLUMNS):
+                    raise SystemExit(f"{args.csv} has other columns (an older version's); name another file")
         out = open(args.csv, "a", newline="")
         writer = csv.DictWriter(out, COLUMNS, extrasaction="ignore")
         if new:
