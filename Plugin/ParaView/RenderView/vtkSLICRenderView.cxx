@@ -25,6 +25,24 @@
 
 namespace
 {
+// Whether the cut holds the drawn bounds, to rounding (a millionth of the cut's diagonal).
+bool holds(const vtkBoundingBox& cut, const double drawn[6])
+{
+  if (!cut.IsValid())
+  {
+    return false;
+  }
+  const double slack = 1e-6 * cut.GetDiagonalLength();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (drawn[2 * axis] < cut.GetMinPoint()[axis] - slack || drawn[2 * axis + 1] > cut.GetMaxPoint()[axis] + slack)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 vtkSmartPointer<vtkSLICStrategyCompositer> newCompositer(int algorithm)
 {
   switch (algorithm)
@@ -327,23 +345,25 @@ void vtkSLICRenderView::SetCompositerBounds(bool ordered)
   double bounds[6] = { 1, -1, 1, -1, 1, -1 };
   auto* delivery = vtkPVRenderViewDataDeliveryManager::SafeDownCast(this->GetDeliveryManager());
   vtkMultiProcessController* controller = this->GetParallelCompositing()->GetParallelController();
-  bool hasCut = false;
+  vtkBoundingBox cut;
   if (ordered && delivery && controller)
   {
     const std::vector<vtkBoundingBox>& cuts = delivery->GetCuts();
     const size_t rank = size_t(controller->GetLocalProcessId());
-    hasCut = rank < cuts.size() && cuts[rank].IsValid();
-    if (hasCut)
+    if (rank < cuts.size() && cuts[rank].IsValid())
     {
-      cuts[rank].GetBounds(bounds);
+      cut = cuts[rank];
+      cut.GetBounds(bounds);
     }
   }
   this->Compositer->SetLocalBounds(bounds);
-  // A rank without a cut that still draws (data ParaView kept on fewer ranks, beside data it
-  // distributed) has nothing that bounds its pixels: the frame falls back to sending whole images.
+  // ParaView does not keep everything a rank draws inside its cut: data it kept on fewer ranks
+  // beside data it distributed (a rank without a cut, or a cut that does not hold the rank's
+  // share), or props every rank draws whole (the data axes grid). Such a frame falls back to
+  // sending whole images, and this rank reads its whole image back.
   double drawn[6];
   this->GetRenderer()->ComputeVisiblePropBounds(drawn);
-  this->Compositer->SetDrawsOutsideBounds(ordered && !hasCut && vtkMath::AreBoundsInitialized(drawn));
+  this->Compositer->SetDrawsOutsideBounds(ordered && vtkMath::AreBoundsInitialized(drawn) && !holds(cut, drawn));
 }
 
 double vtkSLICRenderView::GetLastCompositeTime()
