@@ -7,8 +7,8 @@ What is tested:
 - every property of SLICRenderView and of the settings proxy SLIC in the XML has a Documentation
   element with text (the GUI's tooltips, and the help pages, come from it);
 - the compressed help (the .qch the build makes from that XML, a SQLite database) holds the pages
-  views.SLICRenderView.html and settings.SLIC.html, each naming every property of its proxy and
-  carrying its documentation;
+  views.SLICRenderView.html and settings.SLIC.html, each naming every property of its proxy (by
+  its label where it has one, as the page does) and carrying its documentation;
 - SLIC.so embeds that .qch (the GUI registers it under Help when it loads the plugin).
 """
 import argparse
@@ -45,7 +45,8 @@ def main():
     database = sqlite3.connect(args.qch)
     for page_name, path in PAGES.items():
         proxy = root.find(path)
-        properties = {p.get("name"): words(p.findtext("Documentation") or "") for tag in PROPERTIES
+        # The page heads each property with its label where it has one, as the GUI shows it.
+        properties = {p.get("label") or p.get("name"): words(p.findtext("Documentation") or "") for tag in PROPERTIES
                       for p in proxy.iter(tag)}
         expect(len(properties) >= 7, f"{len(properties)} properties in {path}")
         undocumented = sorted(name for name, text in properties.items() if not text)
