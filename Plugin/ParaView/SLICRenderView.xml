@@ -379,7 +379,7 @@
         </EnumerationDomain>
         <Documentation>
           The CompositingAlgorithm new SLIC Render Views start with (the view's CompositingAlgorithm says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
 
@@ -390,7 +390,7 @@
         <BooleanDomain name="bool" />
         <Documentation>
           The ActivePixelEncoding new SLIC Render Views start with (the view's ActivePixelEncoding says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
 
@@ -404,7 +404,7 @@
         </EnumerationDomain>
         <Documentation>
           The AssignmentRule new SLIC Render Views start with (the view's AssignmentRule says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
 
@@ -415,7 +415,7 @@
         <IntRangeDomain name="range" min="2" />
         <Documentation>
           The RadixK new SLIC Render Views start with (the view's RadixK says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
 
@@ -431,7 +431,7 @@
         </EnumerationDomain>
         <Documentation>
           The Compression new SLIC Render Views start with (the view's Compression says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
 
@@ -442,7 +442,7 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>
           The MarginPixels new SLIC Render Views start with (the view's MarginPixels says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
 
@@ -453,7 +453,7 @@
         <BooleanDomain name="bool" />
         <Documentation>
           The FootprintCheck new SLIC Render Views start with (the view's FootprintCheck says
-          what it does), and the one of Render Views composited with SLIC.
+          what it does); Render Views composited with SLIC use it too.
         </Documentation>
       </IntVectorProperty>
     </SettingsProxy>
