@@ -141,27 +141,34 @@ bool vtkSLICSynchronizedRenderers::FootprintRectangle(const int viewport[4], int
   return true;
 }
 
-// Background (transparent black) everywhere but the rectangle, which is read back from the window.
+// Background (transparent black) everywhere but the rectangle, which is read back from the window;
+// each pixel is written once.
 void vtkSLICSynchronizedRenderers::CaptureRectangle(const int viewport[4], const int rectangle[4])
 {
   const int width = viewport[2] - viewport[0] + 1, height = viewport[3] - viewport[1] + 1;
   this->Image.Resize(width, height, 4);
   unsigned char* image = this->Image.GetRawPtr()->GetPointer(0);
-  std::memset(image, 0, size_t(width) * size_t(height) * 4);
-  const int columns = rectangle[1] - rectangle[0], rows = rectangle[3] - rectangle[2];
-  if (columns > 0 && rows > 0)
+  const int columns = std::max(rectangle[1] - rectangle[0], 0);
+  const int first = columns > 0 ? rectangle[2] : height, last = columns > 0 ? std::max(rectangle[3], first) : height;
+  const unsigned char* read = nullptr;
+  if (last > first)
   {
     // front 0: the buffer the frame was drawn into, which is also the one vtkRawImage::Capture
     // reads (byte for byte the same image, in pvbatch's offscreen windows and in on-screen ones).
-    this->Renderer->GetRenderWindow()->GetRGBACharPixelData(viewport[0] + rectangle[0], viewport[1] + rectangle[2],
-      viewport[0] + rectangle[1] - 1, viewport[1] + rectangle[3] - 1, 0, this->Rectangle);
-    const unsigned char* read = this->Rectangle->GetPointer(0);
-    for (int row = 0; row < rows; ++row)
-    {
-      std::memcpy(image + 4 * (size_t(rectangle[2] + row) * width + rectangle[0]),
-        read + 4 * size_t(row) * columns, 4 * size_t(columns));
-    }
+    this->Renderer->GetRenderWindow()->GetRGBACharPixelData(viewport[0] + rectangle[0], viewport[1] + first,
+      viewport[0] + rectangle[1] - 1, viewport[1] + last - 1, 0, this->Rectangle);
+    read = this->Rectangle->GetPointer(0);
   }
+  const size_t rowBytes = 4 * size_t(width);
+  std::memset(image, 0, rowBytes * size_t(first));
+  for (int row = first; row < last; ++row)
+  {
+    unsigned char* out = image + rowBytes * size_t(row);
+    std::memset(out, 0, 4 * size_t(rectangle[0]));
+    std::memcpy(out + 4 * size_t(rectangle[0]), read + 4 * size_t(row - first) * columns, 4 * size_t(columns));
+    std::memset(out + 4 * size_t(rectangle[1]), 0, 4 * size_t(width - rectangle[1]));
+  }
+  std::memset(image + rowBytes * size_t(last), 0, rowBytes * size_t(height - last));
   this->Image.MarkValid();
 }
 

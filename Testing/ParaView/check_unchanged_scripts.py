@@ -103,9 +103,12 @@ def same_image(checks, what, result, reference):
         return
     difference, share = image_difference.difference(image_difference.load_png(result),
                                                     image_difference.load_png(reference))
-    checks.expect(difference <= MEAN and share <= BEYOND,
-                  f"{what}: mean difference {difference:.3f} (at most {MEAN}), {100 * share:.3f}% of pixels"
-                  f" beyond 16 levels (at most {100 * BEYOND:.1f}%); {result} against {reference}")
+    ok = difference <= MEAN and share <= BEYOND
+    message = (f"{what}: mean difference {difference:.3f} (at most {MEAN}), {100 * share:.3f}% of pixels"
+               f" beyond 16 levels (at most {100 * BEYOND:.1f}%); {result} against {reference}")
+    if not ok and difference != float("inf"):
+        message += ", difference " + image_difference.write_difference(result, reference, result[:-4] + "-difference.png")
+    checks.expect(ok, message)
 
 
 def check_pvbatch_scripts(args, checks, mpiexec):

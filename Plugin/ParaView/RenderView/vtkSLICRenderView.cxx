@@ -32,15 +32,9 @@ bool holds(const vtkBoundingBox& cut, const double drawn[6])
   {
     return false;
   }
-  const double slack = 1e-6 * cut.GetDiagonalLength();
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    if (drawn[2 * axis] < cut.GetMinPoint()[axis] - slack || drawn[2 * axis + 1] > cut.GetMaxPoint()[axis] + slack)
-    {
-      return false;
-    }
-  }
-  return true;
+  vtkBoundingBox rounded(cut);
+  rounded.Inflate(1e-6 * cut.GetDiagonalLength());
+  return rounded.Contains(vtkBoundingBox(drawn)) != 0;
 }
 
 vtkSmartPointer<vtkSLICStrategyCompositer> newCompositer(int algorithm)
