@@ -57,7 +57,7 @@ def parse():
     parser.add_argument("--data", default=os.environ.get("SLIC_DATA", DEFAULT_DATA), help="directory of ct.vti, mri.vti")
     parser.add_argument("--view", type=int, default=0, help="which of the fixed views (0-5)")
     parser.add_argument("--rle", action="store_true", help="active-pixel encoding")
-    parser.add_argument("--compression", choices=list(COMPRESSIONS), default="off",
+    parser.add_argument("--compression", choices=list(COMPRESSIONS), default="auto",
                         help="lossless compression of every message")
     parser.add_argument("--frames", type=int, default=1)
     args = parser.parse_args()
@@ -164,7 +164,7 @@ class BlockRenderer:
         self.window.GetRGBACharPixelData(0, 0, self.width - 1, self.height - 1, 0, image)
 
 
-def make_compositer(algorithm, controller, block, rle=False, compression="off"):
+def make_compositer(algorithm, controller, block, rle=False, compression="auto"):
     compositer = COMPOSITERS[algorithm]()
     compositer.SetController(controller)
     compositer.SetRenderer(block.renderer)

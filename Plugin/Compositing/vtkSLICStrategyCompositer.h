@@ -105,10 +105,11 @@ public:
 
   ///@{
   /**
-   * Lossless compression of every message after packing: COMPRESSION_OFF (the default),
-   * COMPRESSION_LZ4, COMPRESSION_ZSTD, or COMPRESSION_AUTO, which chooses per frame from the
-   * measured link and codec, the same on every rank. Pays on links slower than the codec; the
-   * reference strategy never compresses. Any other value is an error on every rank.
+   * Lossless compression of every message after packing: COMPRESSION_OFF, COMPRESSION_LZ4,
+   * COMPRESSION_ZSTD, or COMPRESSION_AUTO (the default), which chooses per frame from the
+   * measured link and codec, the same on every rank: a codec on links slower than it, none on
+   * shared memory. The reference strategy never compresses. Any other value is an error on
+   * every rank.
    */
   enum CompressionValues
   {
@@ -244,7 +245,7 @@ protected:
   double LocalBounds[6] = { 1, -1, 1, -1, 1, -1 };
   bool OrderedCompositing = false;
   bool ActivePixelEncoding = false;
-  int Compression = COMPRESSION_OFF;
+  int Compression = COMPRESSION_AUTO;
   int MarginPixels = 1;
   int HostRank = 0;
   bool FootprintCheck = false;

@@ -72,7 +72,7 @@
       <IntVectorProperty name="Compression"
                          command="SetCompression"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="3"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Off" />
@@ -84,9 +84,9 @@
           <PropertyLink group="settings" proxy="SLIC" property="Compression" unlink_if_modified="1" />
         </Hints>
         <Documentation>
-          Lossless compression of every message after packing: Off (the default), LZ4, Zstd, or
-          Auto, which chooses per frame from the measured link and codec, alike on every rank.
-          It pays on links slower than the codec.
+          Lossless compression of every message after packing: Off, LZ4, Zstd, or Auto (the
+          default), which chooses per frame from the measured link and codec, alike on every
+          rank: a codec on links slower than it, none on shared memory.
         </Documentation>
       </IntVectorProperty>
 
@@ -422,7 +422,7 @@
       <IntVectorProperty name="Compression"
                          command="SetCompression"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Off" />
           <Entry value="1" text="LZ4" />

@@ -22,7 +22,7 @@ from paraview import servermanager, simple  # noqa: E402
 OPTIONS = {"CompositingAlgorithm": "DirectSend", "ActivePixelEncoding": 0, "AssignmentRule": "Paper",
            "RadixK": 4, "Compression": "Zstd", "MarginPixels": 2, "FootprintCheck": 1}
 DEFAULTS = {"CompositingAlgorithm": "SLIC", "ActivePixelEncoding": 1, "AssignmentRule": "HostAware",
-            "RadixK": 8, "Compression": "Off", "MarginPixels": 1, "FootprintCheck": 0}
+            "RadixK": 8, "Compression": "Auto", "MarginPixels": 1, "FootprintCheck": 0}
 
 
 def values(proxy):

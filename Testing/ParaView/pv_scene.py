@@ -166,7 +166,9 @@ def check_compositing_options(checks, view, reference, out, what, ranks):
         checks.same_image(path, reference, label + " against RenderView")
         return stats
 
-    paper = frame("slic-paper", CompositingAlgorithm="SLIC", ActivePixelEncoding=1, AssignmentRule="Paper")
+    # Uncompressed while bytes are compared: Auto, the default, may choose a codec from frame to frame.
+    paper = frame("slic-paper", CompositingAlgorithm="SLIC", ActivePixelEncoding=1, AssignmentRule="Paper",
+                  Compression="Off")
     host_aware = frame("slic-host-aware", AssignmentRule="HostAware")
     checks.expect((host_aware["bytes"], host_aware["into_host"]) != (paper["bytes"], paper["into_host"]) and
                   host_aware["into_host"] <= paper["into_host"],
@@ -191,7 +193,7 @@ def check_compositing_options(checks, view, reference, out, what, ranks):
     wide = frame("slic-margin4", Compression="Off", MarginPixels=4)
     checks.expect(wide["bytes"] > dense["bytes"],
                   f"{what}: a 4-pixel margin sent {wide['bytes']} dense bytes, 1 pixel {dense['bytes']}")
-    frame("defaults", ActivePixelEncoding=1, AssignmentRule="HostAware", RadixK=8, MarginPixels=1)
+    frame("defaults", ActivePixelEncoding=1, AssignmentRule="HostAware", RadixK=8, MarginPixels=1, Compression="Auto")
 
 
 def check_refused_values(checks, view, refused, reference, out, what):
@@ -202,6 +204,7 @@ def check_refused_values(checks, view, refused, reference, out, what):
     must then take and clear the refusal."""
     view.CompositingAlgorithm = "DirectSend"
     view.ActivePixelEncoding = 0
+    view.Compression = "Off"  # so that the bytes say what was sent: Auto may choose a codec per frame
     view.FootprintCheck = 0  # so that 3 taken as true would show
     simple.Render(view)
     before = statistics(view)

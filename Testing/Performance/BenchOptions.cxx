@@ -52,7 +52,8 @@ const char* usage()
          "                  [--footprint-check [on|off|both]] [--reuse-schedule]\n"
          "                  [--compression off,lz4,zstd,auto]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
-         "                  [--csv PATH] [--frame-csv PATH] [--png-dir DIR] [--image-cache DIR [--prerender]]\n"
+         "                  [--csv PATH] [--frame-csv PATH] [--rank-csv PATH] [--png-dir DIR]\n"
+         "                  [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
          "                           [--data DIR] [--csv PATH] [--picture PNG] [--sweep fast|readable]\n";
 }
@@ -198,6 +199,10 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
     else if (flag == "--frame-csv")
     {
       options.frameCsvPath = value;
+    }
+    else if (flag == "--rank-csv")
+    {
+      options.rankCsvPath = value;
     }
     else if (flag == "--png-dir")
     {

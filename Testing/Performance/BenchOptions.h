@@ -33,6 +33,7 @@ struct BenchOptions
   std::string dataDirectory;   // of ct.vti and mri.vti; default the build's Data
   std::string csvPath;
   std::string frameCsvPath; // one row per frame, each checked against the reference
+  std::string rankCsvPath;  // one row per rank: its phase times (the paper's Figure 13)
   std::string pngDirectory;
   std::string picturePath; // slic-schedule-bench: the first view's schedule as a PNG (--picture)
   bool readableSweep = false; // slic-schedule-bench: time the readable row sweep (--sweep readable)

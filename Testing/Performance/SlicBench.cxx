@@ -34,6 +34,7 @@ struct Measurement
   double seconds = 0.0;         // median over frames of the max over ranks
   double scheduleSeconds = 0.0; // the same for the schedule phase
   FrameSummary summary;
+  std::vector<PhaseSeconds> rankSeconds; // each rank's phases, each the median over frames
   // Besides the summary's, for the cluster model (cluster_model.py): the most any rank received.
   uint64_t bytesReceivedMaxRank = 0;
   uint64_t messagesReceivedMaxRank = 0;
@@ -46,6 +47,26 @@ double median(std::vector<double> values)
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Each rank's phases, each phase's median over the frames on its own.
+std::vector<PhaseSeconds> medianPerRank(const std::vector<std::vector<PhaseSeconds>>& frames)
+{
+  std::vector<PhaseSeconds> medians(frames.empty() ? 0 : frames.front().size());
+  for (size_t rank = 0; rank < medians.size(); ++rank)
+  {
+    for (double PhaseSeconds::*phase : { &PhaseSeconds::validate, &PhaseSeconds::schedule, &PhaseSeconds::exchange,
+           &PhaseSeconds::blend, &PhaseSeconds::collect, &PhaseSeconds::total })
+    {
+      std::vector<double> values;
+      for (const std::vector<PhaseSeconds>& frame : frames)
+      {
+        values.push_back(frame[rank].*phase);
+      }
+      medians[rank].*phase = median(values);
+    }
+  }
+  return medians;
 }
 
 // Seconds since the epoch on this machine's clock, which the fault runs' logs share (netemu --flap).
@@ -62,6 +83,7 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
 {
   Communicator& comm = strategy.communicator();
   std::vector<double> times, scheduleTimes;
+  std::vector<std::vector<PhaseSeconds>> rankTimes; // [frame][rank]
   for (int f = 0; f <= frames; ++f)
   {
     comm.barrier();
@@ -74,12 +96,18 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
     {
       times.push_back(elapsed[0]);
       scheduleTimes.push_back(elapsed[1]);
+      rankTimes.emplace_back();
+      for (const RankFigures& rank : strategy.summary().perRank)
+      {
+        rankTimes.back().push_back(rank.seconds);
+      }
     }
   }
   Measurement m;
   m.seconds = median(times);
   m.scheduleSeconds = median(scheduleTimes);
   m.summary = strategy.summary();
+  m.rankSeconds = medianPerRank(rankTimes);
   const TrafficCounters& traffic = strategy.statistics().traffic;
   uint64_t received[2] = { traffic.bytesReceived, traffic.messagesReceived };
   comm.allReduceMax(received, 2);
@@ -95,6 +123,20 @@ const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,vie
                         "compression,payload_bytes_sent_total,codec_s_max_rank\n";
 // --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest.
 const char* FrameCsvHeader = "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum\n";
+// --rank-csv: where each rank's time goes (the paper's Figure 13).
+const char* RankCsvHeader =
+  "algorithm,ranks,width,height,view,rank,validate_s,schedule_s,exchange_s,blend_s,collect_s,total_s\n";
+
+void writeRankRows(std::FILE* out, const std::string& name, const FrameDescription& frame, int view,
+  const Measurement& m)
+{
+  for (size_t rank = 0; rank < m.rankSeconds.size(); ++rank)
+  {
+    const PhaseSeconds& t = m.rankSeconds[rank];
+    std::fprintf(out, "%s,%zu,%d,%d,%d,%zu,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", name.c_str(), m.rankSeconds.size(),
+      frame.width, frame.height, view, rank, t.validate, t.schedule, t.exchange, t.blend, t.collect, t.total);
+  }
+}
 
 void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, const FrameDescription& frame,
   PixelFormat format, int view, const Measurement& m, const LowerBounds& bounds)
@@ -310,8 +352,10 @@ int run(Communicator& comm, const BenchOptions& options)
   }
   std::FILE* csv = nullptr;
   std::FILE* frameCsv = nullptr;
+  std::FILE* rankCsv = nullptr;
   if (!openOnHost(comm, options.csvPath, CsvHeader, csv) ||
-    !openOnHost(comm, options.frameCsvPath, FrameCsvHeader, frameCsv))
+    !openOnHost(comm, options.frameCsvPath, FrameCsvHeader, frameCsv) ||
+    !openOnHost(comm, options.rankCsvPath, RankCsvHeader, rankCsv))
   {
     return 2;
   }
@@ -368,6 +412,10 @@ int run(Communicator& comm, const BenchOptions& options)
       {
         writeRow(csv, configs[a], comm.size(), frame, options.format, view, m, bounds);
       }
+      if (rankCsv)
+      {
+        writeRankRows(rankCsv, name, frame, view, m);
+      }
       std::printf("[view %d/%d] %-24s %9.5f s  sent %11llu B  into host %11llu B  bound %11llu B  host bound %11llu B"
                   "  error %.3g\n",
         view + 1, options.views, name.c_str(), m.seconds, (unsigned long long)m.summary.bytesSentTotal,
@@ -394,7 +442,7 @@ int run(Communicator& comm, const BenchOptions& options)
 #endif
     }
   }
-  for (std::FILE* file : { csv, frameCsv })
+  for (std::FILE* file : { csv, frameCsv, rankCsv })
   {
     if (file)
     {

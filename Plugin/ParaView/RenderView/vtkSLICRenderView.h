@@ -92,9 +92,9 @@ public:
   ///@{
   /**
    * Lossless compression of every message, one of vtkSLICStrategyCompositer's
-   * CompressionValues: off (the default), LZ4, Zstd, or auto (chosen per frame from the
-   * measured link and codec). Pays on links slower than the codec. Any other value is refused
-   * with an error and leaves the setting unchanged.
+   * CompressionValues: off, LZ4, Zstd, or auto (the default: chosen per frame from the
+   * measured link and codec, a codec on links slower than it, none on shared memory). Any other
+   * value is refused with an error and leaves the setting unchanged.
    */
   void SetCompression(int compression);
   vtkGetMacro(Compression, int);
@@ -202,7 +202,7 @@ private:
   int AssignmentRule = HOST_AWARE;
   int RadixK = 8;
   int MarginPixels = 1;
-  int Compression = 0; // vtkSLICStrategyCompositer::COMPRESSION_OFF
+  int Compression = 3; // vtkSLICStrategyCompositer::COMPRESSION_AUTO
   std::string LastPropertyError, RefusedProperty;
   vtkSmartPointer<vtkSLICStrategyCompositer> Compositer;
   vtkNew<vtkCamera> RebuiltCamera; // the root's camera as the other ranks rebuild it

@@ -31,7 +31,7 @@ vtkSLICSettings::vtkSLICSettings()
   , ActivePixelEncoding(1)
   , AssignmentRule(vtkSLICRenderView::HOST_AWARE)
   , RadixK(8)
-  , Compression(vtkSLICStrategyCompositer::COMPRESSION_OFF)
+  , Compression(vtkSLICStrategyCompositer::COMPRESSION_AUTO)
   , MarginPixels(1)
   , FootprintCheck(0)
 {

@@ -6,10 +6,22 @@
 Writes OUT/table1.md (SLIC's mean time per node count and size, beside the alpha-beta model's
 prediction from the run's counts and the host-link floor; cluster_model.py), OUT/model.md (every
 algorithm at the largest node count: measured, model, floor and their ratios), OUT/model.png
-(measured against predicted time against nodes) and OUT/figure7.png (time against nodes for each algorithm and size), figure8.png (the active-pixel
-variants), figure10.png (schedule time against nodes), figure11.png and figure12.png (spans per
-node and in total: from the spans pass's spans-n*-s*.csv, 120 views, when it ran), and bytes.png
-(bytes sent against the lower bound).
+(measured against predicted time against nodes), and the figures:
+- figure7.png: time against nodes for each algorithm and size, uncompressed; figure8.png: the
+  active-pixel variants; compression.png: our strategies with compression off and auto;
+- figure9.png: six views at 1024x1024 and 2048x2048, SLIC's default against encoded binary swap
+  and the best IceT strategy, at the largest node count that ran both sizes;
+- figure10.png: schedule time against nodes;
+- figure11.png and figure12.png: spans per node and in total, from the spans pass's
+  spans-n*-s*.csv (120 views) when it ran;
+- figure13.png: each rank's schedule, exchange, blend and collect for SLIC's default on one view
+  (ranks-n*-s*.csv, 512x512 at the most nodes that ran it);
+- figure14.png and figure14.md: the cross-over, the sizes at which another algorithm beats
+  SLIC's default, for each node count;
+- bytes.png: bytes sent against the lower bound.
+
+SLIC's default is the compositers' and the library's: dense, host-aware, compression auto
+(slic+auto). Labels are slic-bench's: the algorithm, then +rle, then the codec.
 """
 import collections
 import csv
@@ -55,8 +67,17 @@ def plot_spans(out, slic):
     plot(os.path.join(out, "figure12.png"), total, "spans", f"Figure 12: spans in total, {views} views", logy=False)
 
 
+SLIC_DEFAULT = "slic+auto"
+
+
 def label(row):
-    return row["algorithm"] + ("+rle" if row["rle"] == "1" else "")
+    codec = row.get("compression", "off")
+    return row["algorithm"] + ("+rle" if row["rle"] == "1" else "") + ("" if codec in ("off", "") else "+" + codec)
+
+
+def ours(name):
+    """Our strategies (the codecs apply to them); IceT's run once, uncompressed."""
+    return not name.startswith("icet-")
 
 
 def means(rows, value, series=lambda r: (label(r), int(r["width"])), nodes="ranks"):
@@ -102,10 +123,15 @@ def plot(path, series, ylabel, title, logy=True, styles=None):
 def main(out):
     rows = load(out)
     times = means(rows, lambda r: float(r["time_s"]))
-    plot(os.path.join(out, "figure7.png"), {k: v for k, v in times.items() if "+rle" not in k[0]},
+    uncompressed = {k: v for k, v in times.items() if "+auto" not in k[0]}
+    plot(os.path.join(out, "figure7.png"), {k: v for k, v in uncompressed.items() if "+rle" not in k[0]},
          "frame time (s)", "Figure 7: compositing time, dense")
-    plot(os.path.join(out, "figure8.png"), {k: v for k, v in times.items() if "+rle" in k[0] or k[0] == "slic"},
+    plot(os.path.join(out, "figure8.png"), {k: v for k, v in uncompressed.items() if "+rle" in k[0] or k[0] == "slic"},
          "frame time (s)", "Figure 8: active-pixel variants")
+    plot_compression(os.path.join(out, "compression.png"), times)
+    plot_views(os.path.join(out, "figure9.png"), rows)
+    plot_rank_phases(out)
+    write_crossover(out, times)
     policy = "host-aware" if any(r["policy"] == "host-aware" for r in rows) else "paper"  # one, if both ran
     slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == policy]
     plot(os.path.join(out, "figure10.png"), means(slic, lambda r: 1e3 * float(r["schedule_s"])),
@@ -167,6 +193,147 @@ def plot_model(path, times, models):
             series[(key[0] + " model", key[1])] = models[key]
     plot(path, series, "frame time (s)", "Measured against the alpha-beta model of the paper's cluster",
          styles=lambda name: model_style(name, sorted(chosen)))
+
+
+def plot_compression(path, times):
+    """Our strategies with compression off (solid) and auto (dashed), beside IceT's fastest."""
+    algorithms = sorted({name.replace("+auto", "") for name, _ in times if ours(name)})
+    series = {key: per for key, per in times.items() if ours(key[0])}
+    for size in {s for _, s in times}:
+        fastest = fastest_icet(times, size)
+        if fastest:
+            series[(fastest + " (fastest IceT)", size)] = times[(fastest, size)]
+
+    def style(name):
+        if name.endswith("(fastest IceT)"):
+            return {"color": "black", "linestyle": ":"}
+        base = name.replace("+auto", "")
+        return {"color": f"C{algorithms.index(base) % 10}", "linestyle": "--" if "+auto" in name else "-"}
+
+    plot(path, series, "frame time (s)", "Compression off (solid) and auto (dashed)", styles=style)
+
+
+def fastest_icet(times, size):
+    """The IceT strategy with the least mean time over the node counts of size, or None."""
+    candidates = {name: per for (name, s), per in times.items() if s == size and not ours(name)}
+    return min(candidates, key=lambda n: sum(candidates[n].values()) / len(candidates[n])) if candidates else None
+
+
+def plot_views(path, rows, views=6):
+    """Figure 9: the cost of each of the first six views at 1024x1024 and 2048x2048 (those of
+    them that ran), SLIC's default against encoded binary swap and the best IceT strategy (least
+    mean over these views), at the largest node count that ran every one of those sizes."""
+    sizes = [s for s in (1024, 2048) if any(int(r["width"]) == s for r in rows)]
+    counts = [n for n in {int(r["ranks"]) for r in rows}
+              if all(any(int(r["ranks"]) == n and int(r["width"]) == s for r in rows) for s in sizes)]
+    if not sizes or not counts:
+        print("[paper] figure9.png not drawn: no 1024x1024 or 2048x2048 run")
+        return
+    nodes = max(counts)
+    figure, axes = plt.subplots(1, len(sizes), figsize=(6 * len(sizes), 4), squeeze=False)
+    for axis, size in zip(axes[0], sizes):
+        point = [r for r in rows if int(r["ranks"]) == nodes and int(r["width"]) == size and int(r["view"]) < views]
+        per_view = collections.defaultdict(dict)
+        for row in point:
+            per_view[label(row)][int(row["view"])] = float(row["time_s"])
+        icet = [n for n in per_view if not ours(n)]
+        best = min(icet, key=lambda n: sum(per_view[n].values())) if icet else None
+        shown = [n for n in (SLIC_DEFAULT, "binary-swap+rle", best) if n in per_view]
+        seen = sorted(set.intersection(*(set(per_view[n]) for n in shown))) if shown else []
+        width = 0.8 / max(1, len(shown))
+        for i, name in enumerate(shown):
+            axis.bar([v + i * width for v in range(len(seen))], [per_view[name][v] for v in seen], width,
+                     label=name + (" (best IceT)" if name == best else ""))
+        axis.set_xticks([v + width * (len(shown) - 1) / 2 for v in range(len(seen))], [f"view {v}" for v in seen])
+        axis.set_title(f"{size}x{size}, {nodes} nodes")
+        axis.set_ylabel("frame time (s)")
+        axis.grid(True, axis="y", alpha=0.3)
+        axis.legend(fontsize=7)
+    figure.suptitle("Figure 9: compositing cost of six views")
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def plot_rank_phases(out, size=512, name=SLIC_DEFAULT, view=0):
+    """Figure 13: each rank's phases for one view at size, at the most nodes that ran it."""
+    rows = [r for r in read_csvs(out, f"ranks-n*-s{size}.csv") if r["algorithm"] == name and int(r["view"]) == view]
+    if not rows:
+        print(f"[paper] figure13.png not drawn: no {name} rows at {size}x{size} in ranks-n*-s{size}.csv")
+        return
+    nodes = max(int(r["ranks"]) for r in rows)
+    rows = sorted((r for r in rows if int(r["ranks"]) == nodes), key=lambda r: int(r["rank"]))
+    figure, axis = plt.subplots(figsize=(max(7, 0.3 * nodes), 4))
+    bottom = [0.0] * len(rows)
+    for phase in ("validate", "schedule", "exchange", "blend", "collect"):
+        values = [1e3 * float(r[phase + "_s"]) for r in rows]
+        axis.bar([int(r["rank"]) for r in rows], values, bottom=bottom, label=phase)
+        bottom = [b + v for b, v in zip(bottom, values)]
+    axis.set_xlabel("rank (0 is the host)")
+    axis.set_ylabel("time (ms), median over frames")
+    axis.set_title(f"Figure 13: {name}, {nodes} nodes, {size}x{size}, view {view}")
+    axis.legend(fontsize=7)
+    axis.grid(True, axis="y", alpha=0.3)
+    figure.tight_layout()
+    figure.savefig(os.path.join(out, "figure13.png"), dpi=110)
+    plt.close(figure)
+
+
+def crossover(times, nodes, sizes):
+    """For one node count: {size: (fastest other algorithm, its time / SLIC default's)} at the
+    sizes where another algorithm beat SLIC's default, and the sizes where SLIC's default ran."""
+    beaten, ran = {}, []
+    for size in sizes:
+        slic = times.get((SLIC_DEFAULT, size), {}).get(nodes)
+        if slic is None:
+            continue
+        ran.append(size)
+        others = {name: per[nodes] for (name, s), per in times.items()
+                  if s == size and nodes in per and not name.startswith("slic")}
+        if others:
+            fastest = min(others, key=others.get)
+            if others[fastest] < slic:
+                beaten[size] = (fastest, others[fastest] / slic)
+    return beaten, ran
+
+
+def write_crossover(out, times):
+    """Figure 14: for each node count, the largest size at which another algorithm (our baselines
+    in every variant, or any IceT strategy) beat SLIC's default; the paper's line lay between
+    300x300 and 500x500. The table lists each beaten point."""
+    sizes = sorted({s for name, s in times if name == SLIC_DEFAULT})
+    nodes = sorted({n for (name, _), per in times.items() if name == SLIC_DEFAULT for n in per})
+    if not sizes:
+        print(f"[paper] figure14.png not drawn: no {SLIC_DEFAULT} rows")
+        return
+    lines, line = [], {}
+    for n in nodes:
+        beaten, ran = crossover(times, n, sizes)
+        line[n] = max(beaten) if beaten else None
+        for size in ran:
+            fastest, ratio = beaten.get(size, ("none", None))
+            lines.append(f"| {n} | {size}x{size} | {fastest} | {'' if ratio is None else f'{ratio:.3f}'} |")
+    with open(os.path.join(out, "figure14.md"), "w") as table:
+        table.write(f"Points where another algorithm beat {SLIC_DEFAULT} (time / {SLIC_DEFAULT}'s below 1)\n\n")
+        table.write("| nodes | size | fastest other, where it beat SLIC | its time / SLIC's |\n| --- | --- | --- | --- |\n")
+        table.write("\n".join(lines) + "\n")
+    figure, axis = plt.subplots(figsize=(7, 4))
+    beaten_nodes = [n for n in nodes if line[n] is not None]
+    axis.plot(beaten_nodes, [line[n] for n in beaten_nodes], "o-", color="C3",
+              label="largest size where another algorithm is faster")
+    clear = [n for n in nodes if line[n] is None]
+    axis.plot(clear, [min(sizes)] * len(clear), "s", color="C2", label=f"{SLIC_DEFAULT} fastest at every size")
+    axis.set_xscale("log", base=2)
+    axis.set_yscale("log", base=2)
+    axis.set_yticks(sizes, [f"{s}x{s}" for s in sizes])
+    axis.set_xlabel("nodes")
+    axis.set_ylabel("image size")
+    axis.set_title(f"Figure 14: the cross-over line, {SLIC_DEFAULT} against every other algorithm")
+    axis.grid(True, alpha=0.3)
+    axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(os.path.join(out, "figure14.png"), dpi=110)
+    plt.close(figure)
 
 
 def model_style(name, algorithms):
