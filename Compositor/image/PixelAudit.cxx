@@ -16,12 +16,19 @@ bool validDepth(float depth)
 {
   return depth >= 0.0f && depth <= 1.0f;
 }
+
+bool hasAlpha(const ConstImageView& image, bool floats, int64_t pixel)
+{
+  return floats ? reinterpret_cast<const float*>(image.color)[4 * pixel + 3] != 0.0f
+                : image.color[4 * pixel + 3] != 0;
+}
 } // namespace
 
 void auditPixels(const ConstImageView& image, const PixelLayout& layout, PixelRange range, PixelAudit& audit)
 {
   const bool floats = layout.format == PixelFormat::RGBA32F;
-  if (!floats && !layout.hasDepth())
+  const bool depth = layout.hasDepth();
+  if (!floats && !depth)
   {
     return;
   }
@@ -29,11 +36,12 @@ void auditPixels(const ConstImageView& image, const PixelLayout& layout, PixelRa
   for (int64_t pixel = range.begin; pixel < range.end; ++pixel)
   {
     const bool colorOk = !floats || validColor(color + 4 * pixel);
-    const bool depthOk = !layout.hasDepth() || validDepth(image.depth[pixel]);
+    const bool depthOk = !depth || validDepth(image.depth[pixel]);
     if (!colorOk || !depthOk)
     {
       audit.record(pixel);
     }
+    audit.alphaAtFarDepth += depth && image.depth[pixel] >= 1.0f && hasAlpha(image, floats, pixel) ? 1 : 0;
   }
 }
 

@@ -17,12 +17,12 @@ PhaseSeconds maxima(const PhaseSeconds& a, const PhaseSeconds& b)
 } // namespace
 
 // Gathering, rather than reducing, keeps it to one collective for sums, maxima, the faults and
-// the per-rank phase times alike; the records are 128 bytes a rank.
+// the per-rank phase times alike; the records are 136 bytes a rank.
 void summarize(Communicator& communicator, const Statistics& local, int hostRank, FrameSummary& summary)
 {
   const RankFigures mine{ local.seconds, local.traffic.bytesSent, local.traffic.messagesSent,
     local.traffic.bytesReceived, local.spans, local.blendedPixels, local.invalidInput.invalidPixels,
-    local.pixelsOutsideFootprint, local.faults.bits(), local.traffic.payloadBytesSent, local.traffic.codecSeconds };
+    local.invalidInput.alphaAtFarDepth, local.pixelsOutsideFootprint, local.faults.bits(), local.traffic.payloadBytesSent, local.traffic.codecSeconds };
   std::vector<RankFigures> all = std::move(summary.perRank); // keeps its capacity from frame to frame
   all.resize(size_t(communicator.size()));
   communicator.allGather(&mine, sizeof(mine), all.data());
@@ -39,6 +39,7 @@ void summarize(Communicator& communicator, const Statistics& local, int hostRank
     summary.spansMaxRank = std::max(summary.spansMaxRank, r.spans);
     summary.blendedPixelsMaxRank = std::max(summary.blendedPixelsMaxRank, r.blendedPixels);
     summary.invalidPixelsTotal += r.invalidPixels;
+    summary.alphaAtFarDepthTotal += r.alphaAtFarDepth;
     summary.pixelsOutsideFootprintTotal += r.outsideFootprint;
     summary.faults.add(ProblemSet::fromBits(r.faults), rank);
     summary.payloadBytesSentTotal += r.payloadBytesSent;

@@ -37,7 +37,8 @@ struct Statistics
 struct RankFigures
 {
   PhaseSeconds seconds;
-  uint64_t bytesSent, messagesSent, bytesReceived, spans, blendedPixels, invalidPixels, outsideFootprint, faults;
+  uint64_t bytesSent, messagesSent, bytesReceived, spans, blendedPixels, invalidPixels, alphaAtFarDepth,
+    outsideFootprint, faults;
   uint64_t payloadBytesSent;
   double codecSeconds;
 };
@@ -56,6 +57,7 @@ struct FrameSummary
   uint64_t spansMaxRank = 0;
   uint64_t blendedPixelsMaxRank = 0;
   uint64_t invalidPixelsTotal = 0;       // over every rank's audit
+  uint64_t alphaAtFarDepthTotal = 0;     // the same: z-buffer mode's alpha at depth 1 (PixelAudit.h)
   uint64_t pixelsOutsideFootprintTotal = 0;
   uint64_t payloadBytesSentTotal = 0; // before compression
   uint64_t bytesReceivedMaxRank = 0;

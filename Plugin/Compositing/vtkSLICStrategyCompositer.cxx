@@ -30,7 +30,7 @@ const slic::Problem UnsupportedArray = slic::callerProblem(0);
 const slic::Problem SizeMismatch = slic::callerProblem(1);
 const slic::Problem NoRenderer = slic::callerProblem(2);
 const slic::Problem MissingDepth = slic::callerProblem(3);
-const slic::Problem VolumeWithoutDepth = slic::callerProblem(4);
+const slic::Problem VolumeWithoutDepth = slic::callerProblem(4); // found in the summary, after the exchange
 const slic::Problem BadOption = slic::callerProblem(5);
 static_assert(int(slic::Compression::LZ4) == vtkSLICStrategyCompositer::COMPRESSION_LZ4 &&
     int(slic::Compression::Zstd) == vtkSLICStrategyCompositer::COMPRESSION_ZSTD &&
@@ -74,21 +74,6 @@ bool boundsSet(const double* b)
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
 }
 
-// Colour where the depth says nothing was drawn: what a volume leaves in an RGBA image.
-bool colorWithoutDepth(const vtkUnsignedCharArray* colors, const vtkFloatArray* depths)
-{
-  const unsigned char* rgba = const_cast<vtkUnsignedCharArray*>(colors)->GetPointer(0);
-  const float* depth = const_cast<vtkFloatArray*>(depths)->GetPointer(0);
-  const vtkIdType pixels = const_cast<vtkUnsignedCharArray*>(colors)->GetNumberOfTuples();
-  for (vtkIdType i = 0; i < pixels; ++i)
-  {
-    if (rgba[4 * i + 3] != 0 && depth[i] >= 1.0f)
-    {
-      return true;
-    }
-  }
-  return false;
-}
 // The size of the image vtkSynchronizedRenderers captures from the renderer: its viewport in
 // whole window pixels, truncated as vtkRawImage::Capture truncates. vtkViewport::GetSize rounds
 // instead, so with an image reduction factor (a viewport of a third, say) the two can differ by
@@ -348,10 +333,6 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(MissingDepth);
   }
-  if (!ordered && depthUsable && bytes && components == 4 && colorWithoutDepth(bytes, zBuf))
-  {
-    problems.report(VolumeWithoutDepth);
-  }
   if (this->DrawsOutsideBounds)
   {
     problems.report(DrawnOutsideBounds);
@@ -410,6 +391,15 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   }
   in.ReadStatistics(*this, *composited);
   this->PixelsOutsideFootprint = outside;
+  // Alpha where the depth says nothing was drawn, as a volume leaves it, counted by the strategy's
+  // audit on its way through the pixels rather than by a pass of its own; RGB's alpha is made here.
+  const uint64_t alphaWithoutDepth = rgb ? 0 : composited->summary().alphaAtFarDepthTotal;
+  if (alphaWithoutDepth > 0)
+  {
+    this->Fail(pBuf, "SLIC (" + this->Algorithm + "): " + std::to_string(alphaWithoutDepth) + " pixels: " +
+        describe(VolumeWithoutDepth));
+    return;
+  }
   if (isHost)
   {
     this->WriteResult(pBuf, zBuf, rgb);

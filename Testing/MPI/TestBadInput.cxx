@@ -289,6 +289,41 @@ TEST(BadInput, InvalidPixelsAreCountedWithTheFirstPosition)
   }
 }
 
+// In z-buffer mode four drawn pixels of the last rank's image lose their depth, as a volume's
+// would: every strategy counts them on its way through the pixels, in both formats, and no
+// background pixel (alpha 0 at depth 1) is counted.
+TEST(BadInput, AlphaAtTheFarDepthIsCounted)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
+  for (const PixelFormat format : { PixelFormat::RGBA8, PixelFormat::RGBA32F })
+  {
+    SceneFrame scene(comm, Width, Height, format, 2, 0, 0, CompositeMode::ZBuffer);
+    const int spoiler = comm.size() - 1;
+    if (comm.rank() == spoiler)
+    {
+      ImageView local = scene.local.view();
+      int spoiled = 0;
+      for (int64_t pixel = 0; pixel < int64_t(Width) * Height && spoiled < 4; ++pixel)
+      {
+        if (local.depth[pixel] < 1.0f)
+        {
+          local.depth[pixel] = 1.0f;
+          ++spoiled;
+        }
+      }
+      ASSERT_EQ(spoiled, 4) << "the block must show at least four pixels";
+    }
+    for (Candidate& candidate : candidates)
+    {
+      candidate.strategy->composite(scene.frame, scene.local.view(), scene.result.view());
+      EXPECT_EQ(candidate.strategy->summary().alphaAtFarDepthTotal, 4u)
+        << candidate.config.label() << ", " << toString(format);
+      EXPECT_EQ(candidate.strategy->summary().invalidPixelsTotal, 0u) << candidate.config.label();
+    }
+  }
+}
+
 TEST(Determinism, TheSameInputGivesTheSameBitsEveryTime)
 {
   Communicator comm(MPI_COMM_WORLD);

@@ -18,7 +18,10 @@ algorithm at the largest node count: measured, model, floor and their ratios), O
   (ranks-n*-s*.csv, 512x512 at the most nodes that ran it);
 - figure14.png and figure14.md: the cross-over, the sizes at which another algorithm beats
   SLIC's default, for each node count;
-- bytes.png: bytes sent against the lower bound.
+- bytes.png: bytes sent against the lower bound;
+- goals.md: for every node count and size, SLIC's default against the uncompressed floor (the
+  active-pixel bytes into the host over the link's rate), against icet-tree and the fastest
+  other algorithm, and its image against uncompressed SLIC's; then 32 nodes' time over 4 nodes'.
 
 SLIC's default is the compositers' and the library's: dense, host-aware, compression auto
 (slic+auto). Labels are slic-bench's: the algorithm, then +rle, then the codec.
@@ -132,6 +135,7 @@ def main(out):
     plot_views(os.path.join(out, "figure9.png"), rows)
     plot_rank_phases(out)
     write_crossover(out, times)
+    write_goals(os.path.join(out, "goals.md"), rows, times)
     policy = "host-aware" if any(r["policy"] == "host-aware" for r in rows) else "paper"  # one, if both ran
     slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == policy]
     plot(os.path.join(out, "figure10.png"), means(slic, lambda r: 1e3 * float(r["schedule_s"])),
@@ -334,6 +338,42 @@ def write_crossover(out, times):
     figure.tight_layout()
     figure.savefig(os.path.join(out, "figure14.png"), dpi=110)
     plt.close(figure)
+
+
+def uncompressed_floor(row):
+    """The active-pixel bytes into the host over the link's rate: the floor without a codec."""
+    return int(row["host_lower_bound_bytes"]) / cluster_model.PAPER_CLUSTER.beta
+
+
+def write_goals(path, rows, times):
+    """SLIC's default at every point: x the uncompressed floor, against icet-tree and the fastest
+    other algorithm, and the views whose image equals uncompressed dense SLIC's (checksums)."""
+    by = collections.defaultdict(dict)  # (nodes, size) -> label -> {view: row}
+    for row in rows:
+        by[(int(row["ranks"]), int(row["width"]))].setdefault(label(row), {})[int(row["view"])] = row
+    with open(path, "w") as table:
+        table.write(f"| nodes | size | {SLIC_DEFAULT} (s) | x floor | floor (s) | icet-tree (s) | vs icet-tree |"
+                    " fastest other (s) | vs it | image = slic's, views |\n")
+        table.write("|" + " --- |" * 10 + "\n")
+        for (n, size), labels in sorted(by.items()):
+            default, dense = labels.get(SLIC_DEFAULT), labels.get("slic")
+            if not default:
+                continue
+            time = times[(SLIC_DEFAULT, size)][n]
+            floor = sum(uncompressed_floor(r) for r in default.values()) / len(default)
+            icet = times.get(("icet-tree", size), {}).get(n)
+            others = {name: times[(name, size)][n] for name in labels if not name.startswith("slic")}
+            fastest = min(others, key=others.get) if others else None
+            same = sum(1 for v, r in default.items() if dense and v in dense
+                       and r["result_checksum"] == dense[v]["result_checksum"])
+            table.write(f"| {n} | {size}x{size} | {time:.4f} | {time / floor:.3f} | {floor:.4f} | "
+                        + (f"{icet:.4f} | {icet / time:.2f}x | " if icet else "n/a | | ")
+                        + (f"{others[fastest]:.4f} ({fastest}) | {others[fastest] / time:.2f}x | " if fastest else "n/a | | ")
+                        + f"{same} of {len(default)} |\n")
+        for size in sorted({s for name, s in times if name == SLIC_DEFAULT}):
+            per = times[(SLIC_DEFAULT, size)]
+            if 4 in per and 32 in per:
+                table.write(f"\n{size}x{size}: 32 nodes take {per[32] / per[4]:.2f}x the time of 4 nodes.\n")
 
 
 def model_style(name, algorithms):
