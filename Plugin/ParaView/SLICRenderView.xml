@@ -109,13 +109,15 @@
       <IntVectorProperty name="ActivePixelEncoding"
                          command="SetActivePixelEncoding"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <BooleanDomain name="bool" />
         <Hints>
           <PropertyLink group="settings" proxy="SLIC" property="ActivePixelEncoding" unlink_if_modified="1" />
         </Hints>
         <Documentation>
-          Send only non-background pixels, run-length encoded.
+          Send only non-background pixels, run-length encoded. Off by default: with
+          Compression Auto, dense spans are as fast or faster on every link measured (a codec
+          removes the background runs on slow links, and shared memory is faster dense).
         </Documentation>
       </IntVectorProperty>
 
@@ -386,7 +388,7 @@
       <IntVectorProperty name="ActivePixelEncoding"
                          command="SetActivePixelEncoding"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
           The ActivePixelEncoding new SLIC Render Views start with (the view's ActivePixelEncoding says

@@ -7,7 +7,7 @@ What is tested:
   plugins' settings proxies in ParaView 5.11), and a new view has the XML defaults;
 - vtkSMParaViewPipelineController.UpdateSettingsProxies creates it; with its options changed, a
   new view starts with them, on the server's view too (<name>Info), and composites with them
-  (DirectSend dense sends whole images; LZ4 then sends fewer bytes);
+  (DirectSend encoded, with Zstd; the same uncompressed then sends more bytes);
 - a property given to CreateView wins over the settings, and a property set on the view unlinks
   it: changing the settings afterwards changes only the properties the view still follows.
 """
@@ -19,9 +19,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pv_scene  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 
-OPTIONS = {"CompositingAlgorithm": "DirectSend", "ActivePixelEncoding": 0, "AssignmentRule": "Paper",
+OPTIONS = {"CompositingAlgorithm": "DirectSend", "ActivePixelEncoding": 1, "AssignmentRule": "Paper",
            "RadixK": 4, "Compression": "Zstd", "MarginPixels": 2, "FootprintCheck": 1}
-DEFAULTS = {"CompositingAlgorithm": "SLIC", "ActivePixelEncoding": 1, "AssignmentRule": "HostAware",
+DEFAULTS = {"CompositingAlgorithm": "SLIC", "ActivePixelEncoding": 0, "AssignmentRule": "HostAware",
             "RadixK": 8, "Compression": "Auto", "MarginPixels": 1, "FootprintCheck": 0}
 
 
@@ -65,12 +65,13 @@ def main():
                   f"the server's view holds them {stats['settings']}")
     checks.expect(stats["status"] == 0 and stats["parallel"] == 1 and stats["bytes"] > 0,
                   f"and composites with them (status {stats['status']}, {stats['bytes']} bytes)")
-    settings.Compression = "Off"  # the view still follows the settings: its next frame is dense
+    settings.Compression = "Off"  # the view still follows the settings: its next frame is uncompressed
     simple.Render(view)
-    dense = pv_scene.statistics(view)
-    checks.expect(view.Compression == "Off" and dense["settings"]["Compression"] == 0 and
-                  dense["bytes"] > stats["bytes"],
-                  f"a view follows the settings it has not set: Off sent {dense['bytes']} bytes, Zstd {stats['bytes']}")
+    uncompressed = pv_scene.statistics(view)
+    checks.expect(view.Compression == "Off" and uncompressed["settings"]["Compression"] == 0 and
+                  uncompressed["bytes"] > stats["bytes"],
+                  f"a view follows the settings it has not set: Off sent {uncompressed['bytes']} bytes,"
+                  f" Zstd {stats['bytes']}")
 
     view.MarginPixels = 3  # set on the view: unlinked
     settings.MarginPixels = 5

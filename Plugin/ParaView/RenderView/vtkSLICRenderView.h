@@ -102,7 +102,8 @@ public:
 
   ///@{
   /**
-   * Send only non-background pixels, run-length encoded, as IceT always does. Default on.
+   * Send only non-background pixels, run-length encoded, as IceT always does. Default off:
+   * with Compression auto, dense spans are as fast or faster on every link measured.
    * 0 or 1: any other value is refused with an error and leaves the setting unchanged (an int,
    * so that a raw property value is seen as it was sent rather than converted to true).
    */
@@ -197,7 +198,7 @@ private:
   void CompositingEnded();
 
   int CompositingAlgorithm = SLIC;
-  bool ActivePixelEncoding = true;
+  bool ActivePixelEncoding = false;
   bool FootprintCheck = false;
   int AssignmentRule = HOST_AWARE;
   int RadixK = 8;

@@ -28,7 +28,7 @@ vtkSLICSettings* vtkSLICSettings::GetInstance()
 // The same defaults as a new SLIC Render View's (SLICRenderView.xml).
 vtkSLICSettings::vtkSLICSettings()
   : CompositingAlgorithm(vtkSLICRenderView::SLIC)
-  , ActivePixelEncoding(1)
+  , ActivePixelEncoding(0)
   , AssignmentRule(vtkSLICRenderView::HOST_AWARE)
   , RadixK(8)
   , Compression(vtkSLICStrategyCompositer::COMPRESSION_AUTO)

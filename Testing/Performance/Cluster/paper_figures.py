@@ -318,7 +318,8 @@ def write_crossover(out, times):
             fastest, ratio = beaten.get(size, ("none", None))
             lines.append(f"| {n} | {size}x{size} | {fastest} | {'' if ratio is None else f'{ratio:.3f}'} |")
     with open(os.path.join(out, "figure14.md"), "w") as table:
-        table.write(f"Points where another algorithm beat {SLIC_DEFAULT} (time / {SLIC_DEFAULT}'s below 1)\n\n")
+        table.write(f"Every point {SLIC_DEFAULT} ran; where another algorithm beat it, the fastest of those,"
+                    f" with its time over {SLIC_DEFAULT}'s\n\n")
         table.write("| nodes | size | fastest other, where it beat SLIC | its time / SLIC's |\n| --- | --- | --- | --- |\n")
         table.write("\n".join(lines) + "\n")
     figure, axis = plt.subplots(figsize=(7, 4))
