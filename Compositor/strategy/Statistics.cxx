@@ -22,7 +22,8 @@ void summarize(Communicator& communicator, const Statistics& local, int hostRank
 {
   const RankFigures mine{ local.seconds, local.traffic.bytesSent, local.traffic.messagesSent,
     local.traffic.bytesReceived, local.spans, local.blendedPixels, local.invalidInput.invalidPixels,
-    local.invalidInput.alphaAtFarDepth, local.pixelsOutsideFootprint, local.faults.bits(), local.traffic.payloadBytesSent, local.traffic.codecSeconds };
+    local.invalidInput.alphaAtFarDepth, local.pixelsOutsideFootprint, local.faults.bits(),
+    local.traffic.payloadBytesSent, local.traffic.codecSeconds };
   std::vector<RankFigures> all = std::move(summary.perRank); // keeps its capacity from frame to frame
   all.resize(size_t(communicator.size()));
   communicator.allGather(&mine, sizeof(mine), all.data());
