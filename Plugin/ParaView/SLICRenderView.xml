@@ -116,8 +116,8 @@
         </Hints>
         <Documentation>
           Send only non-background pixels, run-length encoded. Off by default: with
-          Compression Auto, dense spans are as fast or faster on every link measured (a codec
-          removes the background runs on slow links, and shared memory is faster dense).
+          Compression Auto, dense spans were the faster on most links measured (a codec removes
+          the background runs on slow links, and shared memory is faster dense).
         </Documentation>
       </IntVectorProperty>
 

@@ -23,7 +23,7 @@ algorithm at the largest node count: measured, model, floor and their ratios), O
   active-pixel bytes into the host over the link's rate), against icet-tree and the fastest
   other algorithm, and its image against uncompressed SLIC's; then 32 nodes' time over 4 nodes'.
 
-SLIC's default is the compositers' and the library's: dense, host-aware, compression auto
+SLIC's default is the compositers' and the SLIC views': dense, host-aware, compression auto
 (slic+auto). Labels are slic-bench's: the algorithm, then +rle, then the codec.
 """
 import collections
