@@ -193,7 +193,7 @@ def check_compositing_options(checks, view, reference, out, what, ranks):
     wide = frame("slic-margin4", Compression="Off", MarginPixels=4)
     checks.expect(wide["bytes"] > dense["bytes"],
                   f"{what}: a 4-pixel margin sent {wide['bytes']} dense bytes, 1 pixel {dense['bytes']}")
-    frame("defaults", ActivePixelEncoding=1, AssignmentRule="HostAware", RadixK=8, MarginPixels=1, Compression="Auto")
+    frame("defaults", ActivePixelEncoding=0, AssignmentRule="HostAware", RadixK=8, MarginPixels=1, Compression="Auto")
 
 
 def check_refused_values(checks, view, refused, reference, out, what):
