@@ -68,13 +68,25 @@ int32_t AssignmentPolicy::hostAwareChoice(const Span& span, const int32_t* cover
   return cover[index + (index >= uint64_t(host - cover) ? 1 : 0)];
 }
 
+// Fast path for calling assign() span by span: the rule is chosen once for the spans, so that
+// the paper's index is inlined into the loop (Benchmarks.md, "Schedule computation").
 void AssignmentPolicy::assignSpans(Schedule& schedule, size_t first) const
 {
-  for (size_t i = first; i < schedule.spans.size(); ++i)
+  const auto assignEach = [&](auto&& choose) {
+    for (size_t i = first; i < schedule.spans.size(); ++i)
+    {
+      Span& span = schedule.spans[i];
+      const int32_t* cover = schedule.cover(span);
+      span.compositor = span.coverCount == 1 ? cover[0] : choose(span, cover);
+    }
+  };
+  if (rule_ == AssignmentRule::HostAware)
   {
-    Span& span = schedule.spans[i];
-    const int32_t* cover = schedule.cover(span);
-    span.compositor = span.coverCount == 1 ? cover[0] : assign(span, cover);
+    assignEach([this](const Span& span, const int32_t* cover) { return hostAwareChoice(span, cover); });
+  }
+  else
+  {
+    assignEach([](const Span& span, const int32_t* cover) { return cover[paperIndex(span, span.coverCount)]; });
   }
 }
 

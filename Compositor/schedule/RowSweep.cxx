@@ -138,14 +138,25 @@ void FastRowSweep::start(const std::vector<Footprint>& footprints)
   std::sort(arrivals_.begin(), arrivals_.end(),
     [&](int32_t a, int32_t b) { return footprints[a].rows().begin < footprints[b].rows().begin; });
   nextArrival_ = 0;
+  orderKept_ = false;
 }
 
 void FastRowSweep::appendSpans(
   const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule)
 {
   refreshEnds(footprints, y, window);
-  sortEnds();
+  if (!orderKept_)
+  {
+    sortEnds();
+  }
   rowCoverCount_ = 0;
+  if (repeatsSweptRow())
+  {
+    repeatSweptRow(y, schedule);
+    return;
+  }
+  sweptSpans_.clear();
+  orderKept_ = true;
   if (activeBits_.size() == 1)
   {
     sweep<true>(y, schedule);
@@ -171,6 +182,7 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
     const RowInterval row = clippedRow(footprints[rank], y, window);
     if (row.isEmpty())
     {
+      orderKept_ = false;
       if (end & StartBit)
       {
         waiting_.push_back(rank);
@@ -178,7 +190,9 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
       continue;
     }
     const int32_t columns[2] = { row.x1, row.x0 }; // by index: starts and stops alternate unpredictably
-    ends_[kept++] = withColumn(end, columns[end & StartBit]);
+    const uint64_t moved = withColumn(end, columns[end & StartBit]);
+    orderKept_ &= kept == 0 || ends_[kept - 1] < moved; // then sortEnds has nothing to do
+    ends_[kept++] = moved;
   }
   ends_.resize(kept);
   for (; nextArrival_ < arrivals_.size() && footprints[arrivals_[nextArrival_]].rows().begin <= y; ++nextArrival_)
@@ -191,6 +205,7 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
     const RowInterval row = clippedRow(footprints[rank], y, window);
     if (!row.isEmpty())
     {
+      orderKept_ = false;
       ends_.push_back(packEnd(row.x0, rank, true));
       ends_.push_back(packEnd(row.x1, rank, false));
     }
@@ -227,6 +242,37 @@ void FastRowSweep::sortEnds()
   }
 }
 
+// Fast path for sweeping a row whose ends keep the last swept row's order and the same runs of
+// shared columns: the sweep would meet the same ranks' ends in the same groups, so it would make
+// the same spans with the same cover sets, only at this row's columns.
+bool FastRowSweep::repeatsSweptRow()
+{
+  sharesColumn_.assign(ends_.size(), 0);
+  for (size_t i = 1; i < ends_.size(); ++i)
+  {
+    sharesColumn_[i] = endColumn(ends_[i]) == endColumn(ends_[i - 1]);
+  }
+  const bool repeats = orderKept_ && sharesColumn_ == sweptSharesColumn_;
+  if (!repeats)
+  {
+    sweptSharesColumn_.swap(sharesColumn_);
+  }
+  return repeats;
+}
+
+void FastRowSweep::repeatSweptRow(int32_t y, Schedule& schedule)
+{
+  for (const SweptSpan& swept : sweptSpans_)
+  {
+    Span& span = schedule.spans.emplace_back();
+    span.y = y;
+    span.x0 = endColumn(ends_[swept.first]);
+    span.x1 = endColumn(ends_[swept.stop]);
+    span.coverBegin = swept.coverBegin;
+    span.coverCount = swept.coverCount;
+  }
+}
+
 // ReadableRowSweep's sweep over the sorted ends, with the cover set as bits. Fast path for the
 // bit set in memory: with at most 64 ranks it is one word in a register (OneWord).
 template <bool OneWord>
@@ -238,6 +284,7 @@ void FastRowSweep::sweep(int32_t y, Schedule& schedule)
   while (next < ends_.size())
   {
     const int32_t x = endColumn(ends_[next]);
+    const size_t first = next;
     for (; next < ends_.size() && endColumn(ends_[next]) == x; ++next)
     {
       // Each rank starts once and stops once on a row, so a toggle sets or clears its bit.
@@ -264,6 +311,8 @@ void FastRowSweep::sweep(int32_t y, Schedule& schedule)
       {
         writeCover(activeBits_, active, cover);
       }
+      sweptSpans_.push_back({ uint32_t(first), uint32_t(next),
+        uint32_t(schedule.coverRanks.size() + rowCoverCount_), active });
       appendSpan(y, x, endColumn(ends_[next]), active, schedule);
     }
   }

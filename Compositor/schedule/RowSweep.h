@@ -34,13 +34,16 @@ private:
   std::vector<int32_t> cover_; // the ranks covering the row at the sweep's column, sorted
 };
 
-// Fast path for ReadableRowSweep, with four changes, each labelled where it is made:
+// Fast path for ReadableRowSweep, with five changes, each labelled where it is made:
 // - a row starts from the previous row's ends in their order, which an insertion sort repairs in
 //   near-linear time (neighbouring rows cross nearly the same edges at nearly the same columns),
 //   instead of gathering and sorting every rank's ends;
+// - a row whose ends come in the previous row's order, sharing columns where it shared them, has
+//   the previous row's cover sets span for span, so it repeats them without a sweep;
 // - an end is one 64-bit word (column, rank, start), so sorting compares integers;
 // - the cover set is a bitmask, sorted for free, instead of a sorted vector;
 // - a cover set of up to 8 ranks is written in a fixed number of steps.
+// Spans of repeated rows point at the cover sets already in Schedule::coverRanks.
 // The measurements behind each are in Benchmarks.md, "Schedule computation".
 class FastRowSweep
 {
@@ -50,14 +53,27 @@ public:
   void appendSpans(const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule);
 
 private:
+  // A span of the last swept row, by the ends that bound it: ends_[first] begins it, ends_[stop]
+  // ends it; its cover set is in Schedule::coverRanks.
+  struct SweptSpan
+  {
+    uint32_t first, stop, coverBegin, coverCount;
+  };
+
   void refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
   void sortEnds();
+  bool repeatsSweptRow();
+  void repeatSweptRow(int32_t y, Schedule& schedule);
   template <bool OneWord>
   void sweep(int32_t y, Schedule& schedule);
   int32_t* coverRoom(uint32_t coverCount);
   void appendSpan(int32_t y, int32_t x0, int32_t x1, uint32_t coverCount, Schedule& schedule);
 
   std::vector<uint64_t> ends_;       // packed; carried from row to row
+  bool orderKept_ = false;           // ends_ holds the last swept row's ends, in their order
+  std::vector<uint8_t> sharesColumn_;      // sharesColumn_[i]: ends_[i] has ends_[i - 1]'s column
+  std::vector<uint8_t> sweptSharesColumn_; // the same for the last swept row
+  std::vector<SweptSpan> sweptSpans_;      // the last swept row's spans
   std::vector<int32_t> arrivals_;    // ranks with a footprint, by first row
   size_t nextArrival_ = 0;           // arrivals_[nextArrival_..] have not begun yet
   std::vector<int32_t> waiting_;     // ranks whose rows have begun that have no ends on this row

@@ -71,10 +71,11 @@ public:
   const FrameSummary& summary() const { return summary_; }
   Communicator& communicator() const { return communicator_; }
 
-protected:
-  // The codec this frame's messages use: the option, or what auto chose from earlier frames.
+  // The codec this frame's messages use (after the frame, the last frame's): the option, or what
+  // auto chose from earlier frames.
   Compression frameCompression() const { return frameCompression_; }
 
+protected:
   // Decisions every rank makes together (the geometry check) are recorded in the statistics, not
   // thrown: anything it throws is taken as this rank's alone, and finishAfterFailure follows.
   virtual void compositeFrame(

@@ -278,16 +278,17 @@ std::string localSchedulesAgree(const RandomCase& c, const Schedule& full, const
 
 std::string sameSchedule(const Schedule& expected, const Schedule& actual)
 {
-  if (expected.spans.size() != actual.spans.size() || expected.coverRanks != actual.coverRanks)
+  if (expected.spans.size() != actual.spans.size())
   {
-    return "span counts or cover sets differ";
+    return "span counts differ";
   }
+  // Cover sets are compared by their ranks: where a span's set is stored is the builder's choice.
   for (size_t i = 0; i < expected.spans.size(); ++i)
   {
     const Span& a = expected.spans[i];
     const Span& b = actual.spans[i];
-    if (a.y != b.y || a.x0 != b.x0 || a.x1 != b.x1 || a.coverBegin != b.coverBegin || a.coverCount != b.coverCount ||
-      a.compositor != b.compositor)
+    if (a.y != b.y || a.x0 != b.x0 || a.x1 != b.x1 || a.coverCount != b.coverCount || a.compositor != b.compositor ||
+      !std::equal(expected.cover(a), expected.cover(a) + a.coverCount, actual.cover(b)))
     {
       return "span " + std::to_string(i) + " on row " + std::to_string(a.y) + " differs";
     }

@@ -38,6 +38,13 @@ add_test(NAME mpi.slic-bench.smoke
           --csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke.csv --frame-csv ${CMAKE_BINARY_DIR}/Testing/bench-smoke-frames.csv)
 set_tests_properties(mpi.slic-bench.smoke PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "error:")
+# The codec column names the codec of the frame each row reports, so the cluster model predicts
+# auto rows too (check_codec_column.py).
+add_test(NAME mpi.slic-bench.codec-column
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_codec_column.py --bench $<TARGET_FILE:slic-bench>
+          --mpiexec ${MPIEXEC_EXECUTABLE} --work ${CMAKE_BINARY_DIR}/Testing/codec-column)
+set_tests_properties(mpi.slic-bench.codec-column PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "${SLIC_MPIEXEC_PREFLAGS_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "the codec column names")
 # The picture is a PNG written through VTK, so only a build with VTK draws it.
 set(schedule_picture)
 if(SLIC_ENABLE_VTK)

@@ -40,6 +40,9 @@ struct Measurement
   uint64_t messagesReceivedMaxRank = 0;
   double maxAbsError = 0.0;
   uint64_t resultChecksum = 0; // of the host's final image, colour and depth
+  // The codec of the last frame, whose summary (bytes, codec time) the row reports: under auto it
+  // is the one Auto chose, or probed, for that frame.
+  Compression codec = Compression::Off;
 };
 
 double median(std::vector<double> values)
@@ -107,6 +110,7 @@ Measurement measure(Strategy& strategy, const FrameDescription& frame, const Ima
   m.seconds = median(times);
   m.scheduleSeconds = median(scheduleTimes);
   m.summary = strategy.summary();
+  m.codec = strategy.frameCompression();
   m.rankSeconds = medianPerRank(rankTimes);
   const TrafficCounters& traffic = strategy.statistics().traffic;
   uint64_t received[2] = { traffic.bytesReceived, traffic.messagesReceived };
@@ -120,7 +124,7 @@ const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,vie
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
                         "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check,"
-                        "compression,payload_bytes_sent_total,codec_s_max_rank\n";
+                        "compression,payload_bytes_sent_total,codec_s_max_rank,codec\n";
 // --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest.
 const char* FrameCsvHeader = "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum\n";
 // --rank-csv: where each rank's time goes (the paper's Figure 13).
@@ -154,14 +158,14 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const std::string messagesReceived = iceT ? "" : std::to_string(m.messagesReceivedMaxRank);
   const std::string blended = iceT ? "" : std::to_string(s.blendedPixelsMaxRank);
   std::fprintf(out,
-    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e\n",
+    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e,%s\n",
     config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
     frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
     (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
     (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0, nameOf(config.options.compression),
-    (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank);
+    (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank, nameOf(m.codec));
 }
 
 struct Totals

@@ -103,12 +103,20 @@ def host_link_floor(row, cluster=PAPER_CLUSTER):
     return None if into_host == "" else int(into_host) / cluster.beta
 
 
+def codec_of(row):
+    """The codec of the frame a CSV row's counts come from: its compression option, or under auto
+    the codec that frame used (the codec column); "" where an older CSV does not say."""
+    option = row.get("compression", "") or "off"
+    return row.get("codec", "") if option == "auto" else option
+
+
 def predict_row(row, cluster=PAPER_CLUSTER, codecs=CODECS):
     """The prediction for one CSV row. A compressed row's byte columns are wire bytes: the model
     takes its own ratio (bytes_sent_total / payload_bytes_sent_total) to recover the payload and
-    the codec's measured rate for the codec time. None for auto (which codec ran is not recorded)."""
+    the codec's measured rate for the codec time. An auto row is predicted for the codec its
+    reported frame used; None where the CSV does not say which."""
     counts = counts_of(row)
-    name = row.get("compression", "") or "off"
+    name = codec_of(row)
     if counts is None or name not in codecs:
         return None
     if name == "off":

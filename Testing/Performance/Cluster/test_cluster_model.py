@@ -79,7 +79,11 @@ class CompressionTest(unittest.TestCase):
         row = dict(ROW, compression="lz4", bytes_sent_total="100", payload_bytes_sent_total="200")
         codec_s = 2 * (200000 + 1190000) / CODECS["lz4"].rate
         self.assertAlmostEqual(predict_row(row), 0.1103 + codec_s, places=12)
-        self.assertIsNone(predict_row(dict(row, compression="auto")))  # which codec ran is not recorded
+        # Under auto, the codec the reported frame used; an older CSV without the column says nothing.
+        self.assertEqual(predict_row(dict(row, compression="auto", codec="lz4")), predict_row(row))
+        self.assertEqual(predict_row(dict(row, compression="auto", codec="off")),
+                         predict_row(dict(ROW, compression="off")))
+        self.assertIsNone(predict_row(dict(row, compression="auto")))
 
     def test_measured_codecs(self):
         self.assertEqual(CODECS["lz4"], Codec("lz4", ratio=0.4230, rate=380.8e6))
