@@ -92,11 +92,6 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
   plan.resultReceiveCapacity.assign(peers, 0);
   plan.resultSendCapacity = 0;
   plan.resultBlendBytes = 0;
-  plan.packs.resize(peers);
-  for (auto& pack : plan.packs)
-  {
-    pack.clear();
-  }
   clearAll(plan.pieceSlots, peers);
   clearAll(plan.resultSlots, peers);
   plan.ownSpans.clear();
@@ -112,12 +107,11 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
     const SpanRole role = roleOf(schedule, span, me, host);
     if (role.sendTo >= 0 || role.blends || role.hostSource == host)
     {
-      plan.ownSpans.push_back(index);
+      plan.ownSpans.push_back({ index, role.sendTo });
     }
     if (role.sendTo >= 0)
     {
       plan.pieceSendCapacity[size_t(role.sendTo)] += codec.capacity(span.length());
-      plan.packs[size_t(role.sendTo)].push_back(index);
     }
     if (role.blends)
     {

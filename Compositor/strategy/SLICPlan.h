@@ -38,6 +38,13 @@ struct SLICPlan
     bool sendsResult;
     size_t resultOffset; // dense bytes into the results, when sendsResult
   };
+  // A span whose pixels of this rank's image are used, and the peer they are packed for (-1: they
+  // stay here, for a blend or the host's own assembly).
+  struct OwnSpan
+  {
+    uint32_t span;
+    int32_t sendTo;
+  };
   // A span the host writes into the final image, from a slice or its own image.
   struct AssemblyJob
   {
@@ -50,8 +57,8 @@ struct SLICPlan
   size_t resultSendCapacity = 0; // the one result message, to the host
   size_t resultBlendBytes = 0;   // the results, dense, before any encoding
 
-  std::vector<std::vector<uint32_t>> packs;   // per peer: the spans this rank packs for it, in order
-  std::vector<uint32_t> ownSpans;             // spans whose pixels of this rank's image are used
+  // In span order, so each peer's spans come in the order its own plan expects them.
+  std::vector<OwnSpan> ownSpans;
   std::vector<std::vector<Slot>> pieceSlots;  // per peer: the slices its piece message holds
   std::vector<std::vector<Slot>> resultSlots; // per peer (host only): the slices its results hold
   uint32_t sliceCount = 0;

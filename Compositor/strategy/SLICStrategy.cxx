@@ -337,26 +337,23 @@ void SLICStrategy::postPieces(Payload payload)
   }
 }
 
-// Each peer's spans in the order the peer's plan expects them: no span headers travel. The pixels
-// this rank contributes are audited on the way.
+// Each peer's spans in the order the peer's plan expects them: no span headers travel. Every span
+// this rank contributes is audited and packed in one visit, so its pixels are read from memory once.
 void SLICStrategy::pack(const PreparedFrame& frame, const ConstImageView& local, Statistics& statistics)
 {
-  for (const uint32_t index : plan_.ownSpans)
+  const size_t peers = pieceSendOffset_.size();
+  packedBytes_.assign(peers, 0);
+  for (const SLICPlan::OwnSpan& own : plan_.ownSpans)
   {
-    const Span& span = schedule().spans[index];
-    auditPixels(local, frame.layout, rowSegment(local, span.y, span.x0, span.x1), statistics.invalidInput);
-  }
-  packedBytes_.assign(plan_.packs.size(), 0);
-  for (size_t peer = 0; peer < plan_.packs.size(); ++peer)
-  {
-    uint8_t* const begin = pieceSendBuffer_.data() + pieceSendOffset_[peer];
-    uint8_t* out = begin;
-    for (const uint32_t index : plan_.packs[peer])
+    const Span& span = schedule().spans[own.span];
+    const PixelRange range = rowSegment(local, span.y, span.x0, span.x1);
+    auditPixels(local, frame.layout, range, statistics.invalidInput);
+    if (own.sendTo >= 0)
     {
-      const Span& span = schedule().spans[index];
-      out = codec_.pack(local, rowSegment(local, span.y, span.x0, span.x1), out);
+      const size_t peer = size_t(own.sendTo);
+      uint8_t* const begin = pieceSendBuffer_.data() + pieceSendOffset_[peer];
+      packedBytes_[peer] = size_t(codec_.pack(local, range, begin + packedBytes_[peer]) - begin);
     }
-    packedBytes_[peer] = size_t(out - begin);
   }
 }
 

@@ -53,9 +53,12 @@ void planEveryRank(const RandomCase& c, int host, bool hostAware, const RangeCod
 std::vector<uint32_t> packedLengths(const Frame& frame, int from, int to)
 {
   std::vector<uint32_t> lengths;
-  for (const uint32_t index : frame.plans[from].packs[to])
+  for (const SLICPlan::OwnSpan& own : frame.plans[from].ownSpans)
   {
-    lengths.push_back(uint32_t(frame.schedulers[from].schedule().spans[index].length()));
+    if (own.sendTo == to)
+    {
+      lengths.push_back(uint32_t(frame.schedulers[from].schedule().spans[own.span].length()));
+    }
   }
   return lengths;
 }
