@@ -37,9 +37,9 @@ private:
 // Fast path for ReadableRowSweep, with five changes, each labelled where it is made:
 // - a row starts from the previous row's ends in their order, which an insertion sort repairs in
 //   near-linear time (neighbouring rows cross nearly the same edges at nearly the same columns),
-//   instead of gathering and sorting every rank's ends;
-// - a row whose ends come in the previous row's order, sharing columns where it shared them, has
-//   the previous row's cover sets span for span, so it repeats them without a sweep;
+//   instead of gathering and sorting every rank's ends, and not sorted at all when still in order;
+// - a row whose ends come in the last swept row's order, sharing columns where it shared them, has
+//   that row's cover sets span for span, so it repeats them without a sweep;
 // - an end is one 64-bit word (column, rank, start), so sorting compares integers;
 // - the cover set is a bitmask, sorted for free, instead of a sorted vector;
 // - a cover set of up to 8 ranks is written in a fixed number of steps.
