@@ -43,7 +43,7 @@ void BinarySwapStrategy::compositeFrame(
     halvings_.push_back(2);
   }
 
-  exchange_.begin(frame, local, activePixels_, frameCompression(), statistics);
+  exchange_.begin(frame, local, activePixels_, frameCompression());
   fold(frame, whole, statistics);
   exchangeRadixRounds(exchange_, participants_, halvings_, whole, tags::BinarySwapFirstRound, round_, statistics);
   owned_.resize(size_t(ranks));

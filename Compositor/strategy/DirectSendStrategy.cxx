@@ -25,7 +25,7 @@ void DirectSendStrategy::compositeFrame(
     }
     owned_[size_t(round_.members[size_t(m)])] = piece;
   }
-  exchange_.begin(frame, local, activePixels_, frameCompression(), statistics);
+  exchange_.begin(frame, local, activePixels_, frameCompression());
   exchange_.exchange(round_, tags::DirectSendRound, statistics);
   exchange_.collect(owned_, result, statistics);
 }

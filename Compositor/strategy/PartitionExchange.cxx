@@ -50,8 +50,8 @@ PixelRange partOf(PixelRange range, int parts, int index)
   return { begin, begin + base + (index < extra ? 1 : 0) };
 }
 
-void PartitionExchange::begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels,
-  Compression compression, Statistics& statistics)
+void PartitionExchange::begin(
+  const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Compression compression)
 {
   frame_ = &frame;
   local_ = local;
@@ -66,7 +66,6 @@ void PartitionExchange::begin(const PreparedFrame& frame, const ConstImageView& 
     return;
   }
   progress_ = {};
-  auditPixels(local, frame.layout, { 0, local.pixelCount() }, statistics.invalidInput);
   working_.resize(local.format, local.width, local.height, frame.layout.hasDepth());
   inWorking_ = false;
 }
@@ -149,6 +148,18 @@ size_t PartitionExchange::capacity(const Piece& piece) const
     bytes += codec_.capacity(range.count());
   }
   return bytes;
+}
+
+void PartitionExchange::auditOwnPixels(const Piece& piece, Statistics& statistics) const
+{
+  if (inWorking_)
+  {
+    return;
+  }
+  for (const PixelRange& range : piece)
+  {
+    auditPixels(local_, codec_.layout(), range, statistics.invalidInput);
+  }
 }
 
 uint8_t* PartitionExchange::pack(const ConstImageView& image, const Piece& piece, uint8_t* out) const
@@ -245,6 +256,7 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
     if (m != mine && sendCapacity > 0)
     {
       uint8_t* begin = sendBuffer_.data() + sendOffset_[m];
+      auditOwnPixels(round.pieces[m], statistics);
       const uint8_t* end = pack(source, round.pieces[m], begin);
       comm.postCompressedSendUpTo(
         sends_, round.members[m], tag, begin, size_t(end - begin), sendCapacity, compressor_);
@@ -285,6 +297,7 @@ void PartitionExchange::exchange(const GroupRound& round, int tag, Statistics& s
       }
       else
       {
+        auditOwnPixels(myPiece, statistics);
         accumulateImage(local_, myPiece, to, m == 0, statistics);
       }
     }
@@ -316,7 +329,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
   const double start = comm.now();
   if (me != host)
   {
-    sendOwnPiece(owned[me]);
+    sendOwnPiece(owned[me], statistics);
     comm.waitAll(sends_);
     statistics.seconds.collect += comm.now() - start;
     completeStep();
@@ -346,6 +359,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
     progress_.receivesPosted = rank + 1;
   }
   const ConstImageView source = current();
+  auditOwnPixels(owned[host], statistics);
   for (const PixelRange& range : owned[host])
   {
     copyRange(source, codec_.layout(), range, result);
@@ -365,7 +379,7 @@ void PartitionExchange::collect(const std::vector<Piece>& owned, const ImageView
 }
 
 // Empty once this rank has failed: the buffer to pack into may be what failed.
-void PartitionExchange::sendOwnPiece(const Piece& piece)
+void PartitionExchange::sendOwnPiece(const Piece& piece, Statistics& statistics)
 {
   if (progress_.sendsPosted > 0)
   {
@@ -380,6 +394,7 @@ void PartitionExchange::sendOwnPiece(const Piece& piece)
   else
   {
     sendBuffer_.resize(sendCapacity);
+    auditOwnPixels(piece, statistics);
     const uint8_t* end = pack(current(), piece, sendBuffer_.data());
     communicator_.postCompressedSendUpTo(
       sends_, host, tags::Collect, sendBuffer_.data(), size_t(end - sendBuffer_.data()), sendCapacity, compressor_);

@@ -34,9 +34,9 @@ public:
   explicit PartitionExchange(Communicator& communicator) : communicator_(communicator) {}
   int rank() const { return communicator_.rank(); }
 
-  // Starts a frame: every rank owns its whole local image, which is audited, since all of it travels.
-  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Compression compression,
-    Statistics& statistics);
+  // Starts a frame: every rank owns its whole local image. All of it travels, and each pixel is
+  // audited where the first round (or, with no round, the collect) reads it.
+  void begin(const PreparedFrame& frame, const ConstImageView& local, bool activePixels, Compression compression);
   // Collective over round.members, which holds this rank; tag is the round's own.
   void exchange(const GroupRound& round, int tag, Statistics& statistics);
   // Collective. owned[r] is the piece rank r owns now; together the pieces tile the image.
@@ -58,12 +58,16 @@ private:
   bool skipsCompletedStep();
   void completeStep();
   void finishRound(const GroupRound& round, int tag, size_t mine, size_t receiveCapacity);
-  void sendOwnPiece(const Piece& piece);
+  void sendOwnPiece(const Piece& piece, Statistics& statistics);
   void discardUnposted(int tag);
 
   // The image this rank's current piece lives in: its own until the first round has blended.
   ConstImageView current() const;
   size_t capacity(const Piece& piece) const;
+  // Audits the piece's pixels where they are read from this rank's own image (the first round, or
+  // the collect when no round ran), so that each of its pixels is audited once, on the pass that
+  // ships or blends it.
+  void auditOwnPixels(const Piece& piece, Statistics& statistics) const;
   uint8_t* pack(const ConstImageView& image, const Piece& piece, uint8_t* out) const;
   void accumulateImage(const ConstImageView& from, const Piece& piece, const ImageView& to, bool first,
     Statistics& statistics) const;

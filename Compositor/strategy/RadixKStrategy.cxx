@@ -63,7 +63,7 @@ void RadixKStrategy::compositeFrame(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
   const PixelRange whole{ 0, local.pixelCount() };
-  exchange_.begin(frame, local, activePixels_, frameCompression(), statistics);
+  exchange_.begin(frame, local, activePixels_, frameCompression());
   exchangeRadixRounds(exchange_, frame.visibilityOrder, factors_, whole, tags::RadixKFirstRound, round_, statistics);
   owned_.resize(frame.visibilityOrder.size());
   for (size_t v = 0; v < owned_.size(); ++v)
