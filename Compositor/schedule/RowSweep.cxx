@@ -150,11 +150,13 @@ void FastRowSweep::appendSpans(
     sortEnds();
   }
   rowCoverCount_ = 0;
-  if (repeatsSweptRow())
+  markSharedColumns();
+  if (orderKept_ && sharesColumn_ == sweptSharesColumn_)
   {
     repeatSweptRow(y, schedule);
     return;
   }
+  sweptSharesColumn_.swap(sharesColumn_);
   sweptSpans_.clear();
   orderKept_ = true;
   if (activeBits_.size() == 1)
@@ -242,24 +244,18 @@ void FastRowSweep::sortEnds()
   }
 }
 
-// Fast path for sweeping a row whose ends keep the last swept row's order and the same runs of
-// shared columns: the sweep would meet the same ranks' ends in the same groups, so it would make
-// the same spans with the same cover sets, only at this row's columns.
-bool FastRowSweep::repeatsSweptRow()
+void FastRowSweep::markSharedColumns()
 {
   sharesColumn_.assign(ends_.size(), 0);
   for (size_t i = 1; i < ends_.size(); ++i)
   {
     sharesColumn_[i] = endColumn(ends_[i]) == endColumn(ends_[i - 1]);
   }
-  const bool repeats = orderKept_ && sharesColumn_ == sweptSharesColumn_;
-  if (!repeats)
-  {
-    sweptSharesColumn_.swap(sharesColumn_);
-  }
-  return repeats;
 }
 
+// Fast path for sweeping a row whose ends keep the last swept row's order and the same runs of
+// shared columns: the sweep would meet the same ranks' ends in the same groups, so it would make
+// the same spans with the same cover sets, only at this row's columns.
 void FastRowSweep::repeatSweptRow(int32_t y, Schedule& schedule)
 {
   for (const SweptSpan& swept : sweptSpans_)

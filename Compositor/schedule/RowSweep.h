@@ -62,7 +62,7 @@ private:
 
   void refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
   void sortEnds();
-  bool repeatsSweptRow();
+  void markSharedColumns();
   void repeatSweptRow(int32_t y, Schedule& schedule);
   template <bool OneWord>
   void sweep(int32_t y, Schedule& schedule);

@@ -46,7 +46,7 @@ def rows_of(args):
 def check_row(row):
     what = f"{row['compression']} row of view {row['view']}"
     codec = row["codec"]
-    expected = {"off": {"off"}, "lz4": {"lz4"}}.get(row["compression"])
+    expected = {row["compression"]}
     if row["compression"] == "auto":
         expected = {"lz4"} if row["view"] == "0" else {"off", "lz4", "zstd"}
     if codec not in expected:
