@@ -24,6 +24,15 @@ foreach(ranks 3 4)
     PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
 endforeach()
 
+# pv_scene's camera in pvbatch --symmetric (the frame-time benchmark's mode), where a proxy's data
+# information is each rank's own piece: it must frame the whole volume, the same on every rank.
+add_test(NAME paraview.symmetric_camera.np3
+  COMMAND ${needs_display} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${SLIC_MPIEXEC_PREFLAGS}
+          ${SLIC_PVBATCH} --symmetric --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_symmetric_camera.py
+          --data ${ct})
+set_tests_properties(paraview.symmetric_camera.np3 PROPERTIES LABELS paraview TIMEOUT 300 PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
+
 foreach(ranks 1 4)
   add_test(NAME paraview.client_server.np${ranks}
     COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server.py --ranks ${ranks}

@@ -8,6 +8,9 @@ import os
 import sys
 
 from paraview import simple
+from paraview.modules.vtkRemotingCore import vtkProcessModule
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Render"))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Common"))
@@ -73,9 +76,27 @@ def show_bone_surface(view, reader):
     return display
 
 
+def whole_bounds(source):
+    """The bounds of the source's data on every rank. With pvbatch --symmetric every rank runs the
+    script and a proxy's data information is that rank's piece only, so the pieces' bounds are
+    reduced over the ranks; otherwise the data information is already gathered from all of them."""
+    bounds = list(source.GetDataInformation().GetBounds())
+    module = vtkProcessModule.GetProcessModule()
+    controller = vtkMultiProcessController.GetGlobalController()
+    if not module.GetSymmetricMPIMode() or controller is None or controller.GetNumberOfProcesses() < 2:
+        return bounds
+    # The high ends negated, so that one MIN reduction gives both (an empty piece is [max, -max]).
+    local, whole = vtkDoubleArray(), vtkDoubleArray()
+    local.SetNumberOfTuples(6)
+    for i, value in enumerate(bounds):
+        local.SetValue(i, value if i % 2 == 0 else -value)
+    controller.AllReduce(local, whole, vtkCommunicator.MIN_OP)
+    return [whole.GetValue(i) if i % 2 == 0 else -whole.GetValue(i) for i in range(6)]
+
+
 def place_camera(view, reader):
-    """An oblique view, so that the ranks' blocks overlap on screen."""
-    bounds = reader.GetDataInformation().GetBounds()
+    """An oblique view of the whole volume, so that the ranks' blocks overlap on screen."""
+    bounds = whole_bounds(reader)
     center = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
     radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
     a, e = math.radians(30), math.radians(20)

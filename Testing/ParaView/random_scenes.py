@@ -245,7 +245,7 @@ class Sources:
 
 
 def bounds_of(source):
-    return list(source.GetDataInformation().GetBounds())
+    return pv_scene.whole_bounds(source)
 
 
 def show_solid(view, source, color, opacity=1.0):
