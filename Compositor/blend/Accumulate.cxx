@@ -29,25 +29,45 @@ size_t accumulateBehind(const PixelLayout& layout, uint8_t* color, float* depth,
   return count;
 }
 
+namespace
+{
+// Pixels [begin, end) of a run to background: transparent black, far depth.
+void clearPixels(const PixelLayout& layout, uint8_t* color, float* depth, size_t begin, size_t end)
+{
+  if (begin < end)
+  {
+    std::memset(color + begin * layout.colorBytes(), 0, (end - begin) * layout.colorBytes());
+    if (layout.hasDepth())
+    {
+      std::fill(depth + begin, depth + end, 1.0f);
+    }
+  }
+}
+} // namespace
+
 const uint8_t* accumulatePacked(const RangeCodec& codec, const uint8_t* in, const uint8_t* end, size_t count,
   uint8_t* color, float* depth, bool first, uint64_t* blended)
 {
   const PixelLayout& layout = codec.layout();
-  if (first && codec.activePixels())
-  {
-    std::memset(color, 0, count * layout.colorBytes());
-    if (layout.hasDepth())
-    {
-      std::fill(depth, depth + count, 1.0f);
-    }
-  }
+  // A first piece sent as records writes the background of its gaps, each pixel once.
+  const bool clearsGaps = first && codec.sendsRecords();
+  size_t written = 0;
   uint64_t merged = 0;
   const uint8_t* next = codec.forEachRun(in, end, int64_t(count),
     [&](size_t offset, size_t n, const uint8_t* inColor, const float* inDepth)
     {
+      if (clearsGaps)
+      {
+        clearPixels(layout, color, depth, written, offset);
+        written = offset + n;
+      }
       merged += accumulateBehind(layout, color + offset * layout.colorBytes(),
         layout.hasDepth() ? depth + offset : nullptr, inColor, inDepth, n, first);
     });
+  if (clearsGaps)
+  {
+    clearPixels(layout, color, depth, written, count); // the tail, and all the rest where decoding failed
+  }
   if (blended)
   {
     *blended += merged;

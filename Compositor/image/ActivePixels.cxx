@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace slic
 {
@@ -28,6 +30,33 @@ size_t stretch(const uint8_t* color, const float* depth, size_t start, size_t li
   }
   return end - start;
 }
+
+// Pixels before end that are background, back to start.
+size_t backgroundBefore(const uint8_t* color, const float* depth, size_t start, size_t end, size_t colorBytes)
+{
+  size_t first = end;
+  while (first > start && isBackground(color + (first - 1) * colorBytes, colorBytes, depth ? depth + first - 1 : nullptr))
+  {
+    --first;
+  }
+  return end - first;
+}
+
+uint8_t* writeRecord(uint8_t* out, size_t background, const uint8_t* color, const float* depth, size_t first,
+  size_t active, size_t colorBytes)
+{
+  const uint32_t header[2] = { uint32_t(background), uint32_t(active) };
+  std::memcpy(out, header, HeaderBytes);
+  out += HeaderBytes;
+  std::memcpy(out, color + first * colorBytes, active * colorBytes);
+  out += active * colorBytes;
+  if (depth)
+  {
+    std::memcpy(out, depth + first, active * sizeof(float));
+    out += active * sizeof(float);
+  }
+  return out;
+}
 } // namespace
 
 size_t activePixelCapacity(size_t pixels, const PixelLayout& layout)
@@ -48,20 +77,35 @@ uint8_t* encodeActivePixels(const uint8_t* color, const float* depth, size_t cou
     const size_t background = stretch(color, depthOrNull, offset, limit, colorBytes, true);
     const size_t activeLimit = std::min(count, offset + background + LongestRecord);
     const size_t active = stretch(color, depthOrNull, offset + background, activeLimit, colorBytes, false);
-    const uint32_t header[2] = { uint32_t(background), uint32_t(active) };
-    std::memcpy(out, header, HeaderBytes);
-    out += HeaderBytes;
     const size_t first = offset + background;
-    std::memcpy(out, color + first * colorBytes, active * colorBytes);
-    out += active * colorBytes;
-    if (depthOrNull)
-    {
-      std::memcpy(out, depth + first, active * sizeof(float));
-      out += active * sizeof(float);
-    }
+    out = writeRecord(out, background, color, depthOrNull, first, active, colorBytes);
     offset = first + active;
   }
   return out;
+}
+
+size_t trimmedEndsCapacity(size_t pixels, const PixelLayout& layout)
+{
+  return 2 * HeaderBytes + pixels * layout.wireBytes();
+}
+
+uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
+  uint8_t* out)
+{
+  if (count > LongestRecord)
+  {
+    throw std::length_error("a trimmed range of " + std::to_string(count) + " pixels does not fit one record");
+  }
+  const size_t colorBytes = layout.colorBytes();
+  const float* depthOrNull = layout.hasDepth() ? depth : nullptr;
+  const size_t lead = stretch(color, depthOrNull, 0, count, colorBytes, true);
+  if (lead == count)
+  {
+    return count > 0 ? writeRecord(out, count, color, depthOrNull, 0, 0, colorBytes) : out;
+  }
+  const size_t tail = backgroundBefore(color, depthOrNull, lead, count, colorBytes);
+  out = writeRecord(out, lead, color, depthOrNull, lead, count - lead - tail, colorBytes);
+  return tail > 0 ? writeRecord(out, tail, color, depthOrNull, count, 0, colorBytes) : out;
 }
 
 const uint8_t* skipActivePixels(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout)

@@ -7,6 +7,11 @@
 //
 // Encoding of count pixels: records { uint32 background; uint32 active; colour[active];
 // depth[active] (z-buffer mode) } until count pixels are covered. No record is empty.
+//
+// The same records also carry a range trimmed at its ends: the background before its first and
+// after its last non-background pixel is left out, and everything between travels as one active
+// stretch, background included. That scans only the two ends, not every pixel, and reads back
+// through the same decoder.
 #include "image/SpanPacking.h"
 
 #include <cstring>
@@ -19,6 +24,14 @@ size_t activePixelCapacity(size_t pixels, const PixelLayout& layout);
 
 // Encodes count pixels from color (and depth in z-buffer mode); returns the end of what was written.
 uint8_t* encodeActivePixels(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
+  uint8_t* out);
+
+// The most bytes a trimmed encoding of pixels pixels can take (two records: the stretch, the tail).
+size_t trimmedEndsCapacity(size_t pixels, const PixelLayout& layout);
+
+// Encodes count pixels with only their two ends' background left out; count must fit a record
+// (a row segment always does: std::length_error otherwise). Returns the end of what was written.
+uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
   uint8_t* out);
 
 // Calls visit(offset, n, color, depth) for each stretch of n active pixels starting offset pixels

@@ -201,7 +201,9 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const int me = communicator().rank();
   const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
   const AssignmentPolicy policy(options_.assignment, d.hostRank);
-  codec_ = RangeCodec(frame.layout, options_.activePixels);
+  codec_ = RangeCodec(frame.layout, options_.activePixels ? RangeEncoding::ActivePixels
+      : options_.trimSpanEnds                              ? RangeEncoding::TrimmedEnds
+                                                           : RangeEncoding::Dense);
   if (compressor_.compression() != frameCompression())
   {
     compressor_ = MessageCompressor(frameCompression());
@@ -289,7 +291,7 @@ void SLICStrategy::planExchange(const PreparedFrame& frame)
   pieceReceiveBuffer_.resize(total(plan_.pieceReceiveCapacity));
   resultReceiveBuffer_.resize(total(plan_.resultReceiveCapacity));
   resultSendBuffer_.resize(plan_.resultSendCapacity);
-  blendScratch_.resize(codec_.activePixels() ? plan_.resultBlendBytes : 0);
+  blendScratch_.resize(codec_.sendsRecords() ? plan_.resultBlendBytes : 0);
   pieceReceived_.assign(size_t(comm.size()), 0);
   resultReceived_.assign(size_t(comm.size()), 0);
   slices_.assign(plan_.sliceCount, {});
@@ -426,7 +428,7 @@ void SLICStrategy::receivePiecesAndBlend(
 }
 
 // Where a blend job's result goes: the host's final image, or this rank's results for the host
-// (dense results go out as they are; encoded ones are blended aside and encoded after).
+// (dense results go out as they are; those sent as records are blended aside and encoded after).
 SLICStrategy::BlendTarget SLICStrategy::targetOf(
   const SLICPlan::BlendJob& job, const PreparedFrame& frame, const ImageView& result)
 {
@@ -436,7 +438,7 @@ SLICStrategy::BlendTarget SLICStrategy::targetOf(
   {
     return { result.colorAt(span.x0, span.y), depth ? result.depthAt(span.x0, span.y) : nullptr };
   }
-  uint8_t* color = (codec_.activePixels() ? blendScratch_.data() : resultSendBuffer_.data()) + job.resultOffset;
+  uint8_t* color = (codec_.sendsRecords() ? blendScratch_.data() : resultSendBuffer_.data()) + job.resultOffset;
   const size_t colorBytes = size_t(span.length()) * frame.layout.colorBytes();
   return { color, depth ? reinterpret_cast<float*>(color + colorBytes) : nullptr };
 }
@@ -474,7 +476,7 @@ void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
     return;
   }
   size_t bytes = payload == Payload::Packed ? plan_.resultBlendBytes : 0;
-  if (payload == Payload::Packed && codec_.activePixels())
+  if (payload == Payload::Packed && codec_.sendsRecords())
   {
     uint8_t* out = resultSendBuffer_.data();
     for (const SLICPlan::BlendJob& job : plan_.blendJobs)
@@ -482,8 +484,7 @@ void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
       if (job.sendsResult)
       {
         const BlendTarget blended = targetOf(job, frame, ImageView{});
-        out = encodeActivePixels(
-          blended.color, blended.depth, size_t(schedule().spans[job.span].length()), frame.layout, out);
+        out = codec_.encode(blended.color, blended.depth, size_t(schedule().spans[job.span].length()), out);
       }
     }
     bytes = size_t(out - resultSendBuffer_.data());

@@ -21,6 +21,10 @@ struct StrategyOptions
   // the study.
   AssignmentRule assignment = AssignmentRule::HostAware;
   bool activePixels = false; // send only non-background pixels (run-length encoded)
+  // slic, dense spans: leave out the background at each span's two ends, found by scanning in
+  // from them, so that a footprint's empty margins stay home at almost no cost. Off is the
+  // paper's dense spans.
+  bool trimSpanEnds = false;
   int radixK = 8;            // radix-k's largest round; at least 2
   // Count the non-background pixels of each rank's image outside its footprint (slic), which
   // SLIC would not send: a full-image pass that proves the bounds hold what was rendered.

@@ -262,6 +262,7 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
 {
   slic::StrategyOptions options;
   options.activePixels = self.ActivePixelEncoding;
+  options.trimSpanEnds = true; // SLIC's dense spans: the same image, without their ends' background
   options.radixK = self.GetRadixK();
   options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
   options.checkFootprints = self.FootprintCheck;

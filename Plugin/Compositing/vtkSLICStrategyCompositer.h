@@ -96,7 +96,8 @@ public:
 
   ///@{
   /**
-   * Send only non-background pixels, run-length encoded. Default off.
+   * Send only non-background pixels, run-length encoded. Default off: then SLIC sends its spans
+   * dense, each without the background at its two ends (the image is the same either way).
    */
   vtkSetMacro(ActivePixelEncoding, bool);
   vtkGetMacro(ActivePixelEncoding, bool);

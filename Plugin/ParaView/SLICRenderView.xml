@@ -117,7 +117,8 @@
         <Documentation>
           Send only non-background pixels, run-length encoded. Off by default: with
           Compression Auto, dense spans were the faster on most links measured (a codec removes
-          the background runs on slow links, and shared memory is faster dense).
+          the background runs on slow links, and shared memory is faster dense). SLIC's dense
+          spans leave out the background at their two ends.
         </Documentation>
       </IntVectorProperty>
 

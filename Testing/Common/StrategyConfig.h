@@ -16,6 +16,7 @@ struct StrategyConfig
   {
     std::string text = name;
     text += options.activePixels ? "+rle" : "";
+    text += options.trimSpanEnds && !options.activePixels ? "+trim" : "";
     text += name == "slic" && options.assignment == AssignmentRule::Paper ? "+paper" : "";
     text += options.checkFootprints ? "+footprint-check" : "";
     text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";
@@ -24,9 +25,21 @@ struct StrategyConfig
   }
 };
 
+// Options with the footprint count and the geometry agreement on, as most test configs run.
+inline StrategyOptions checkedOptions(bool activePixels, Compression compression = Compression::Off)
+{
+  StrategyOptions options;
+  options.activePixels = activePixels;
+  options.checkFootprints = true;
+  options.checkAgreement = true;
+  options.compression = compression;
+  return options;
+}
+
 // Every compositing strategy, dense and active-pixel encoded; radix-k also at k = 2 and k = 3;
 // SLIC with each codec and direct send with LZ4 (the codecs sit below every strategy alike, so
-// one baseline stands for the others). Tests count pixels outside the footprints always.
+// one baseline stands for the others), and with its dense spans' ends trimmed. Tests count pixels
+// outside the footprints always.
 inline std::vector<StrategyConfig> allStrategyConfigs()
 {
   std::vector<StrategyConfig> configs;
@@ -34,16 +47,9 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
   {
     for (const char* name : { "slic", "direct-send", "binary-swap", "radix-k" })
     {
-      StrategyOptions options;
-      options.activePixels = activePixels;
-      options.checkFootprints = true;
-      options.checkAgreement = true;
-      configs.push_back({ name, options });
+      configs.push_back({ name, checkedOptions(activePixels) });
     }
-    StrategyOptions paper;
-    paper.activePixels = activePixels;
-    paper.checkFootprints = true;
-    paper.checkAgreement = true;
+    StrategyOptions paper = checkedOptions(activePixels);
     paper.assignment = AssignmentRule::Paper;
     configs.push_back({ "slic", paper });
     for (const int k : { 2, 3 })
@@ -55,17 +61,19 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
     }
     for (const Compression compression : { Compression::LZ4, Compression::Zstd, Compression::Auto })
     {
-      StrategyOptions compressed;
-      compressed.activePixels = activePixels;
-      compressed.checkFootprints = true;
-      compressed.checkAgreement = true;
-      compressed.compression = compression;
-      configs.push_back({ "slic", compressed });
+      configs.push_back({ "slic", checkedOptions(activePixels, compression) });
     }
     StrategyOptions directLZ4;
     directLZ4.activePixels = activePixels;
     directLZ4.compression = Compression::LZ4;
     configs.push_back({ "direct-send", directLZ4 });
+  }
+  // SLIC's dense spans with their ends trimmed, alone and as the VTK layer runs them (Auto).
+  for (const Compression compression : { Compression::Off, Compression::Auto })
+  {
+    StrategyOptions trimmed = checkedOptions(false, compression);
+    trimmed.trimSpanEnds = true;
+    configs.push_back({ "slic", trimmed });
   }
   return configs;
 }

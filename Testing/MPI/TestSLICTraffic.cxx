@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+
 using namespace slic;
 using namespace slic::testing;
 
@@ -18,13 +21,15 @@ struct Traffic
   uint64_t hostTransfers = 0; // ... into the host
 };
 
-// Pieces go to compositors; results and no-overlap spans go to the host.
-Traffic predictFromSchedule(const Schedule& schedule, int host, size_t pixelBytes)
+// Pieces go to compositors; results and no-overlap spans go to the host. Each transfer of a span
+// carries bytesOf(span).
+template <typename BytesOf>
+Traffic predictTransfers(const Schedule& schedule, int host, BytesOf&& bytesOf)
 {
   Traffic traffic;
   for (const Span& span : schedule.spans)
   {
-    const uint64_t bytes = uint64_t(span.length()) * pixelBytes;
+    const uint64_t bytes = bytesOf(span);
     const uint64_t k = span.coverCount;
     if (k == 1)
     {
@@ -51,6 +56,11 @@ Traffic predictFromSchedule(const Schedule& schedule, int host, size_t pixelByte
     }
   }
   return traffic;
+}
+
+Traffic predictFromSchedule(const Schedule& schedule, int host, size_t pixelBytes)
+{
+  return predictTransfers(schedule, host, [&](const Span& span) { return uint64_t(span.length()) * pixelBytes; });
 }
 
 Traffic lowerBounds(const std::vector<Footprint>& footprints, int host, int width, int height, size_t pixelBytes)
@@ -112,18 +122,21 @@ TEST(SLICTraffic, CountsEqualTheSchedulesPredictionAndRespectTheBounds)
   EXPECT_EQ(frames, 14);
 }
 
-// On images with data in every pixel, active-pixel encoding costs each travelling span one
-// 8-byte record header; the host-aware policy matches its schedule too, and never lets more into
-// the host than the paper's rule.
+// On images with data in every pixel, active-pixel encoding and trimmed ends cost each travelling
+// span one 8-byte record header; the host-aware policy matches its schedule too, and never lets
+// more into the host than the paper's rule.
 TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
 {
   Communicator comm(MPI_COMM_WORLD);
   for (const bool hostAware : { false, true })
   {
-    for (const bool activePixels : { false, true })
+    for (const RangeEncoding encoding : { RangeEncoding::Dense, RangeEncoding::TrimmedEnds, RangeEncoding::ActivePixels })
     {
+      const bool activePixels = encoding == RangeEncoding::ActivePixels;
+      const bool records = encoding != RangeEncoding::Dense;
       StrategyOptions options;
       options.activePixels = activePixels;
+      options.trimSpanEnds = encoding == RangeEncoding::TrimmedEnds;
       options.assignment = hostAware ? AssignmentRule::HostAware : AssignmentRule::Paper;
       SLICStrategy slic(comm, options);
       StrategyOptions paperOptions;
@@ -148,16 +161,55 @@ TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
           continue;
         }
         const Traffic predicted = predictFromSchedule(slic.schedule(), host, wireBytesPerPixel(PixelFormat::RGBA8, mode));
-        const uint64_t header = activePixels ? 8 : 0;
-        const std::string where = scene.describe() + (activePixels ? " rle" : "") + (hostAware ? " host-aware" : "");
+        const uint64_t header = records ? 8 : 0;
+        const std::string where = scene.describe() + (activePixels ? " rle" : records ? " trim" : "") +
+          (hostAware ? " host-aware" : "");
         EXPECT_EQ(summary.bytesSentTotal, predicted.sent + header * predicted.transfers) << where;
         EXPECT_EQ(summary.bytesIntoHost, predicted.intoHost + header * predicted.hostTransfers) << where;
-        if (!activePixels)
+        if (!records)
         {
           EXPECT_LE(summary.bytesIntoHost, paperSummary.bytesIntoHost) << where;
         }
       }
     }
+  }
+}
+
+// With background inside the footprints, as real volumes leave it (here the left and the right 40%
+// of every rank's image, so also of every result), a trimmed transfer of a span carries at
+// most its pixels between the cleared columns and two headers, and one header where it has none.
+TEST(SLICTraffic, TrimmedEndsLeaveTheClearedColumnsOut)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  StrategyOptions trimmedOptions;
+  trimmedOptions.trimSpanEnds = true;
+  SLICStrategy dense(comm, {}), trimmed(comm, trimmedOptions);
+  for (int view = 0; view < 7; ++view)
+  {
+    SceneFrame scene(comm, 211, 163 + view, PixelFormat::RGBA8, view, 0, 0);
+    const ImageView pixels = scene.local.view();
+    const int cleared = pixels.width * 2 / 5, right = pixels.width * 3 / 5;
+    for (int y = 0; y < pixels.height; ++y)
+    {
+      std::memset(pixels.colorAt(0, y), 0, size_t(cleared) * 4);
+      std::memset(pixels.colorAt(right, y), 0, size_t(pixels.width - right) * 4);
+    }
+    dense.composite(scene.frame, scene.local.view(), scene.result.view());
+    trimmed.composite(scene.frame, scene.local.view(), scene.result.view());
+    if (comm.rank() != 0 || comm.size() < 2)
+    {
+      continue;
+    }
+    const Traffic denseTraffic = predictFromSchedule(trimmed.schedule(), 0, 4);
+    const Traffic bound = predictTransfers(trimmed.schedule(), 0,
+      [&](const Span& span) {
+        const int kept = std::max(0, std::min(span.x1, right) - std::max(span.x0, cleared));
+        return kept == 0 ? uint64_t(8) : 4 * uint64_t(kept) + 16; // one record of background, or two at most
+      });
+    const uint64_t trimmedBytes = trimmed.summary().bytesSentTotal;
+    EXPECT_EQ(dense.summary().bytesSentTotal, denseTraffic.sent) << scene.describe();
+    EXPECT_LE(trimmedBytes, bound.sent) << scene.describe();
+    EXPECT_LT(bound.sent, denseTraffic.sent + 8 * denseTraffic.transfers) << "untrimmed spans would pass too";
   }
 }
 

@@ -1,6 +1,6 @@
-// Every strategy's final image equals the serial reference's: dense and active-pixel encoded,
-// over and z-buffer, on odd sizes, both formats, with ranks without data, with fully transparent
-// images, and with the host on the last rank.
+// Every strategy's final image equals the serial reference's: dense, trimmed and active-pixel
+// encoded, over and z-buffer, on odd sizes, both formats, with ranks without data, with fully
+// transparent images, with background inside the footprints, and with the host on the last rank.
 #include "MPICase.h"
 
 #include <gtest/gtest.h>
@@ -26,6 +26,7 @@ enum Variant
   LastRankEmpty,
   HostIsLastRank,
   FullyTransparent,
+  BackgroundInsideFootprints,
   VariantCount
 };
 
@@ -39,6 +40,27 @@ bool anyVisible(const ConstImageView& image)
     }
   }
   return false;
+}
+
+// Background where the footprints expect data, as a real volume leaves it: the left 40% of the
+// image and a diagonal hatching, so that spans start, end and break inside background.
+void clearInsideFootprints(const ImageView& image)
+{
+  const size_t pixelBytes = colorBytesPerPixel(image.format);
+  for (int y = 0; y < image.height; ++y)
+  {
+    for (int x = 0; x < image.width; ++x)
+    {
+      if (5 * x < 2 * image.width || (x + 3 * y) % 11 < 3)
+      {
+        std::memset(image.colorAt(x, y), 0, pixelBytes);
+        if (image.depth)
+        {
+          *image.depthAt(x, y) = 1.0f;
+        }
+      }
+    }
+  }
 }
 
 // A result image full of what no strategy writes, so that a pixel a strategy leaves unwritten
@@ -129,7 +151,7 @@ TEST(Strategies, MatchTheSerialReference)
     {
       for (PixelFormat format : { PixelFormat::RGBA8, PixelFormat::RGBA32F })
       {
-        // The large image takes one variant per mode and format, so that all four are covered.
+        // The large image takes one variant per mode and format: four of the variants.
         for (int variant = 0; variant < VariantCount; ++variant, ++frames)
         {
           if (large && variant != frames / VariantCount % VariantCount)
@@ -141,6 +163,10 @@ TEST(Strategies, MatchTheSerialReference)
           const int view = frames % 7;
           SceneFrame scene(comm, shape.width, shape.height, format, view, emptyRanks, host, mode,
             variant == FullyTransparent);
+          if (variant == BackgroundInsideFootprints)
+          {
+            clearInsideFootprints(scene.local.view());
+          }
           Image expected = scene.result;
           reference->composite(scene.frame, scene.local.view(), expected.view());
           if (comm.rank() == host && shape.width * shape.height > 1)

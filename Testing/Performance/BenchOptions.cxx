@@ -49,7 +49,7 @@ const char* usage()
          "                               icet-radixkr,icet-tree,icet-automatic] [--size WxH]\n"
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
-         "                  [--footprint-check [on|off|both]] [--reuse-schedule]\n"
+         "                  [--footprint-check [on|off|both]] [--trim [on|off|both]] [--reuse-schedule]\n"
          "                  [--compression off,lz4,zstd,auto]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--frame-csv PATH] [--rank-csv PATH] [--png-dir DIR]\n"
@@ -83,14 +83,17 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
       wantsHelp = true;
       return true;
     }
-    if (flag == "--rle" || flag == "--footprint-check")
+    if (flag == "--rle" || flag == "--footprint-check" || flag == "--trim")
     {
       // A bare switch turns it on; a value after it says on, off or both.
       const std::string value = i + 1 < argc ? argv[i + 1] : "";
       const bool hasValue = value == "on" || value == "off" || value == "both";
-      (flag == "--rle" ? options.activePixels : options.footprintChecks) = value == "off" ? std::vector<bool>{ false }
-        : value == "both"                                                                 ? std::vector<bool>{ false, true }
-                                                                                          : std::vector<bool>{ true };
+      std::vector<bool>& switches = flag == "--rle" ? options.activePixels
+        : flag == "--trim"                          ? options.trimSpanEnds
+                                                    : options.footprintChecks;
+      switches = value == "off" ? std::vector<bool>{ false }
+        : value == "both"       ? std::vector<bool>{ false, true }
+                                : std::vector<bool>{ true };
       i += hasValue ? 1 : 0;
       continue;
     }

@@ -124,7 +124,7 @@ const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,vie
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
                         "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check,"
-                        "compression,payload_bytes_sent_total,codec_s_max_rank,codec\n";
+                        "compression,payload_bytes_sent_total,codec_s_max_rank,codec,trim\n";
 // --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest.
 const char* FrameCsvHeader = "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum\n";
 // --rank-csv: where each rank's time goes (the paper's Figure 13).
@@ -158,14 +158,15 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const std::string messagesReceived = iceT ? "" : std::to_string(m.messagesReceivedMaxRank);
   const std::string blended = iceT ? "" : std::to_string(s.blendedPixelsMaxRank);
   std::fprintf(out,
-    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e,%s\n",
+    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e,%s,%d\n",
     config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
     frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
     (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
     (unsigned long long)s.spansTotal, (unsigned long long)bounds.frameBytes, (unsigned long long)bounds.hostBytes,
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
     (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0, nameOf(config.options.compression),
-    (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank, nameOf(m.codec));
+    (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank, nameOf(m.codec),
+    config.options.trimSpanEnds && !config.options.activePixels ? 1 : 0);
 }
 
 struct Totals
@@ -223,7 +224,7 @@ std::vector<std::pair<A, B>> pairsOf(const std::vector<A>& as, const std::vector
 }
 
 // Each algorithm with each encoding and compression asked for; slic also with each assignment
-// policy. The reference has no options.
+// policy and, dense, with its spans' ends trimmed or not. The reference has no options.
 std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
 {
   std::vector<testing::StrategyConfig> configs;
@@ -239,11 +240,13 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
     const std::vector<bool> checks = slic ? options.footprintChecks : std::vector<bool>{ false };
     for (const bool activePixels : options.activePixels)
     {
-      for (const std::string& policy : policies)
+      const std::vector<bool> trims = slic && !activePixels ? options.trimSpanEnds : std::vector<bool>{ false };
+      for (const auto& [policy, trim] : pairsOf(policies, trims))
       {
         for (const auto& [check, compression] : pairsOf(checks, options.compressions))
         {
           StrategyOptions strategyOptions;
+          strategyOptions.trimSpanEnds = trim;
           strategyOptions.compression = compression;
           strategyOptions.activePixels = activePixels;
           strategyOptions.radixK = options.radixK;

@@ -1,5 +1,6 @@
 // Active-pixel encoding: round trips of random run patterns in every layout, the capacity bound,
-// and rejection of every malformed or truncated encoding without reading outside it.
+// and rejection of every malformed or truncated encoding without reading outside it; trimmed ends
+// against a brute-force search for the first and last data pixel.
 #include "blend/Accumulate.h"
 #include "image/ActivePixels.h"
 #include "image/RangeCodec.h"
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <numeric>
@@ -81,6 +83,115 @@ TEST(ActivePixels, RoundTripsEveryLayoutWithinTheCapacity)
       if (layout.hasDepth())
       {
         ASSERT_EQ(std::memcmp(out.depth, view.depth, size_t(width) * sizeof(float)), 0);
+      }
+    }
+  }
+}
+
+// A pixel is background when its colour is all zero bits and, in z-buffer mode, its depth is 1.
+bool isBackgroundPixel(const ConstImageView& view, const PixelLayout& layout, int x)
+{
+  const uint8_t* pixel = view.colorAt(x, 0);
+  const bool clear = std::all_of(pixel, pixel + layout.colorBytes(), [](uint8_t byte) { return byte == 0; });
+  return clear && (!layout.hasDepth() || view.depth[x] == 1.0f);
+}
+
+// Trimmed ends against the first and last non-background pixel found one by one: the bytes are
+// those pixels and one or two headers, the decode is the range itself, and the capacity holds.
+TEST(TrimmedEnds, KeepExactlyWhatLiesBetweenTheFirstAndLastDataPixel)
+{
+  std::mt19937 random(17);
+  for (const PixelLayout& layout : Layouts)
+  {
+    for (int trial = 0; trial < 400; ++trial)
+    {
+      const int width = 1 + int(random() % 300);
+      Image image = randomRuns(layout, width, random);
+      if (trial % 5 == 0)
+      {
+        image.clear(); // all background: one record, no pixels
+      }
+      const ConstImageView view = image.view();
+      int first = 0, last = width - 1;
+      while (first < width && isBackgroundPixel(view, layout, first))
+      {
+        ++first;
+      }
+      while (last >= first && isBackgroundPixel(view, layout, last))
+      {
+        --last;
+      }
+      const size_t kept = first < width ? size_t(last - first + 1) : 0;
+      const size_t headers = first == width ? 1 : last < width - 1 ? 2 : 1;
+
+      const RangeCodec codec(layout, RangeEncoding::TrimmedEnds);
+      std::vector<uint8_t> wire(codec.capacity(width));
+      const uint8_t* end = codec.pack(view, { 0, width }, wire.data());
+      ASSERT_EQ(size_t(end - wire.data()), headers * 2 * sizeof(uint32_t) + kept * layout.wireBytes())
+        << "width " << width << ", data pixels " << first << " to " << last;
+      ASSERT_LE(size_t(end - wire.data()), wire.size());
+
+      Image decoded(layout.format, width, 1, layout.hasDepth());
+      std::memset(decoded.view().color, 0x5a, decoded.view().colorBytes); // what a decode must overwrite
+      ImageView out = decoded.view();
+      if (layout.hasDepth())
+      {
+        std::fill(out.depth, out.depth + width, 0.375f);
+      }
+      ASSERT_EQ(accumulatePacked(codec, wire.data(), end, size_t(width), out.color, out.depth, true), end);
+      ASSERT_EQ(std::memcmp(out.color, view.color, view.colorBytes), 0) << "width " << width;
+      if (layout.hasDepth())
+      {
+        ASSERT_EQ(std::memcmp(out.depth, view.depth, size_t(width) * sizeof(float)), 0);
+      }
+      // Every truncation is refused.
+      for (size_t cut = 0; cut < size_t(end - wire.data()); cut += 1 + cut / 8)
+      {
+        const auto copy = exactCopy(wire.data(), cut);
+        ASSERT_EQ(skipActivePixels(copy.get(), copy.get() + cut, size_t(width), layout), nullptr) << "cut " << cut;
+      }
+    }
+  }
+}
+
+// Colour at the far depth, which the VTK layer refuses (a volume composited by depth): there the
+// nearest-depth merge prefers background, so leaving background out would not be exact.
+Image withDataNearerThanFar(Image image, const PixelLayout& layout)
+{
+  const ImageView view = image.view();
+  for (int x = 0; layout.hasDepth() && x < view.width; ++x)
+  {
+    const uint8_t* pixel = view.colorAt(x, 0);
+    const bool data = std::any_of(pixel, pixel + layout.colorBytes(), [](uint8_t byte) { return byte != 0; });
+    view.depth[x] = data ? std::min(view.depth[x], 0.999f) : view.depth[x];
+  }
+  return image;
+}
+
+// Blending a trimmed piece behind others gives what blending the dense piece gives.
+TEST(TrimmedEnds, BlendBehindLikeTheDenseRange)
+{
+  std::mt19937 random(23);
+  for (const PixelLayout& layout : Layouts)
+  {
+    for (int trial = 0; trial < 100; ++trial)
+    {
+      const int width = 1 + int(random() % 200);
+      const Image front = withDataNearerThanFar(randomRuns(layout, width, random), layout);
+      const Image back = withDataNearerThanFar(randomRuns(layout, width, random), layout);
+      Image viaDense = front, viaTrimmed = front;
+      for (const RangeEncoding encoding : { RangeEncoding::Dense, RangeEncoding::TrimmedEnds })
+      {
+        const RangeCodec codec(layout, encoding);
+        std::vector<uint8_t> wire(codec.capacity(width));
+        const uint8_t* end = codec.pack(back.view(), { 0, width }, wire.data());
+        ImageView out = (encoding == RangeEncoding::Dense ? viaDense : viaTrimmed).view();
+        ASSERT_EQ(accumulatePacked(codec, wire.data(), end, size_t(width), out.color, out.depth, false), end);
+      }
+      ASSERT_EQ(std::memcmp(viaDense.view().color, viaTrimmed.view().color, viaDense.view().colorBytes), 0);
+      if (layout.hasDepth())
+      {
+        ASSERT_EQ(std::memcmp(viaDense.view().depth, viaTrimmed.view().depth, size_t(width) * sizeof(float)), 0);
       }
     }
   }

@@ -103,7 +103,8 @@ public:
   ///@{
   /**
    * Send only non-background pixels, run-length encoded, as IceT always does. Default off:
-   * with Compression auto, dense spans were the faster on most links measured.
+   * with Compression auto, dense spans (SLIC's without their ends' background) were the faster
+   * on most links measured.
    * 0 or 1: any other value is refused with an error and leaves the setting unchanged (an int,
    * so that a raw property value is seen as it was sent rather than converted to true).
    */

@@ -23,8 +23,11 @@ algorithm at the largest node count: measured, model, floor and their ratios), O
   active-pixel bytes into the host over the link's rate), against icet-tree and the fastest
   other algorithm, and its image against uncompressed SLIC's; then 32 nodes' time over 4 nodes'.
 
-SLIC's default is the compositers' and the SLIC views': dense, host-aware, compression auto
-(slic+auto). Labels are slic-bench's: the algorithm, then +rle, then the codec.
+SLIC's default here is the library's dense spans with the compositers' host-aware rule and
+compression auto (slic+auto); the compositers and the SLIC views also trim the spans' background
+ends, which under auto on the emulated link changed the frame by 3% (Benchmarks.md, "Trimmed span
+ends"), and the paper's figures are of untrimmed dense SLIC. Labels are slic-bench's: the
+algorithm, then +rle or +trim, then the codec.
 """
 import collections
 import csv
@@ -75,7 +78,8 @@ SLIC_DEFAULT = "slic+auto"
 
 def label(row):
     codec = row.get("compression", "off")
-    return row["algorithm"] + ("+rle" if row["rle"] == "1" else "") + ("" if codec in ("off", "") else "+" + codec)
+    encoding = "+rle" if row["rle"] == "1" else "+trim" if row.get("trim") == "1" else ""
+    return row["algorithm"] + encoding + ("" if codec in ("off", "") else "+" + codec)
 
 
 def ours(name):
