@@ -53,8 +53,8 @@ public:
       size_t(range.count()), out);
   }
 
-  // Encodes count pixels laid out as the wire's (colour, then depth) into records; only when
-  // sendsRecords(). Returns the end of what was written.
+  // Encodes count pixels (their colours at color, their depths at depth in z-buffer mode) into
+  // records; only when sendsRecords(). Returns the end of what was written.
   uint8_t* encode(const uint8_t* color, const float* depth, size_t count, uint8_t* out) const
   {
     return encoding_ == RangeEncoding::TrimmedEnds ? encodeTrimmedEnds(color, depth, count, layout_, out)

@@ -91,6 +91,15 @@ void clearOutsideSpans(const ImageView& result, const Schedule& schedule, bool d
   }
 }
 
+RangeEncoding spanEncoding(const StrategyOptions& options)
+{
+  if (options.activePixels)
+  {
+    return RangeEncoding::ActivePixels;
+  }
+  return options.trimSpanEnds ? RangeEncoding::TrimmedEnds : RangeEncoding::Dense;
+}
+
 // A received slice that did not decode is recorded and skipped: every message still completes,
 // and the statistics' collective tells every rank.
 void recordDecode(const uint8_t* end, Statistics& statistics)
@@ -201,9 +210,7 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const int me = communicator().rank();
   const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
   const AssignmentPolicy policy(options_.assignment, d.hostRank);
-  codec_ = RangeCodec(frame.layout, options_.activePixels ? RangeEncoding::ActivePixels
-      : options_.trimSpanEnds                              ? RangeEncoding::TrimmedEnds
-                                                           : RangeEncoding::Dense);
+  codec_ = RangeCodec(frame.layout, spanEncoding(options_));
   if (compressor_.compression() != frameCompression())
   {
     compressor_ = MessageCompressor(frameCompression());

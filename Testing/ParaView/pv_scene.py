@@ -85,11 +85,13 @@ def whole_bounds(source):
     controller = vtkMultiProcessController.GetGlobalController()
     if not module.GetSymmetricMPIMode() or controller is None or controller.GetNumberOfProcesses() < 2:
         return bounds
-    # The high ends negated, so that one MIN reduction gives both (an empty piece is [max, -max]).
+    # The high ends negated, so that one MIN reduction gives both; a rank without data (its
+    # bounds uninitialized, low above high) gives +inf to both.
+    empty = any(bounds[2 * a] > bounds[2 * a + 1] for a in range(3))
     local, whole = vtkDoubleArray(), vtkDoubleArray()
     local.SetNumberOfTuples(6)
     for i, value in enumerate(bounds):
-        local.SetValue(i, value if i % 2 == 0 else -value)
+        local.SetValue(i, math.inf if empty else value if i % 2 == 0 else -value)
     controller.AllReduce(local, whole, vtkCommunicator.MIN_OP)
     return [whole.GetValue(i) if i % 2 == 0 else -whole.GetValue(i) for i in range(6)]
 
