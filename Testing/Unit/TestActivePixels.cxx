@@ -144,7 +144,7 @@ TEST(TrimmedEnds, KeepExactlyWhatLiesBetweenTheFirstAndLastDataPixel)
       {
         ASSERT_EQ(std::memcmp(out.depth, view.depth, size_t(width) * sizeof(float)), 0);
       }
-      // Every truncation is refused.
+      // Truncations are refused: every cut in the first header, then cuts spaced further apart.
       for (size_t cut = 0; cut < size_t(end - wire.data()); cut += 1 + cut / 8)
       {
         const auto copy = exactCopy(wire.data(), cut);
