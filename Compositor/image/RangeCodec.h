@@ -26,7 +26,6 @@ public:
   RangeCodec(const PixelLayout& layout, RangeEncoding encoding) : layout_(layout), encoding_(encoding) {}
 
   const PixelLayout& layout() const { return layout_; }
-  RangeEncoding encoding() const { return encoding_; }
   // Whether ranges travel as active-pixel records (whose gaps are background), not dense.
   bool sendsRecords() const { return encoding_ != RangeEncoding::Dense; }
 

@@ -91,15 +91,6 @@ void clearOutsideSpans(const ImageView& result, const Schedule& schedule, bool d
   }
 }
 
-RangeEncoding spanEncoding(const StrategyOptions& options)
-{
-  if (options.activePixels)
-  {
-    return RangeEncoding::ActivePixels;
-  }
-  return options.trimSpanEnds ? RangeEncoding::TrimmedEnds : RangeEncoding::Dense;
-}
-
 // A received slice that did not decode is recorded and skipped: every message still completes,
 // and the statistics' collective tells every rank.
 void recordDecode(const uint8_t* end, Statistics& statistics)

@@ -2,6 +2,7 @@
 // The one interface every compositing algorithm implements, after IceT's single-image strategies:
 // given the frame description and this rank's image, leave the final image on the host and
 // report what it cost. Strategies keep their scratch buffers across frames.
+#include "image/RangeCodec.h"
 #include "schedule/AssignmentPolicy.h"
 #include "strategy/CompressionChoice.h"
 #include "strategy/FrameAgreement.h"
@@ -39,6 +40,16 @@ struct StrategyOptions
   // Lossless compression of every message after packing (slic and the partition strategies).
   Compression compression = Compression::Off;
 };
+
+// How slic's spans travel under these options: encoding wins over trimming.
+inline RangeEncoding spanEncoding(const StrategyOptions& options)
+{
+  if (options.activePixels)
+  {
+    return RangeEncoding::ActivePixels;
+  }
+  return options.trimSpanEnds ? RangeEncoding::TrimmedEnds : RangeEncoding::Dense;
+}
 
 class Strategy
 {

@@ -16,7 +16,7 @@ struct StrategyConfig
   {
     std::string text = name;
     text += options.activePixels ? "+rle" : "";
-    text += options.trimSpanEnds && !options.activePixels ? "+trim" : "";
+    text += spanEncoding(options) == RangeEncoding::TrimmedEnds ? "+trim" : "";
     text += name == "slic" && options.assignment == AssignmentRule::Paper ? "+paper" : "";
     text += options.checkFootprints ? "+footprint-check" : "";
     text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";

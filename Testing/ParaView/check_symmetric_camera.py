@@ -16,7 +16,6 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pv_scene  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkDoubleArray  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkDataObject  # noqa: E402
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader  # noqa: E402
@@ -63,21 +62,14 @@ def main():
     distance = sum((e - c) ** 2 for e, c in zip(eye, center)) ** 0.5
     checks.expect(distance > diagonal / 2, f"rank {rank}: the eye is {distance:.1f} from the centre, outside the volume")
     # Every rank placed the same camera: the eye's spread over ranks is zero.
-    mine, low, high = vtkDoubleArray(), vtkDoubleArray(), vtkDoubleArray()
-    mine.SetNumberOfTuples(3)
-    for i, value in enumerate(eye):
-        mine.SetValue(i, value)
-    controller.AllReduce(mine, low, vtkCommunicator.MIN_OP)
-    controller.AllReduce(mine, high, vtkCommunicator.MAX_OP)
-    spread = max(high.GetValue(i) - low.GetValue(i) for i in range(3))
+    low = pv_scene.all_reduce(eye, vtkCommunicator.MIN_OP)
+    high = pv_scene.all_reduce(eye, vtkCommunicator.MAX_OP)
+    spread = max(h - l for l, h in zip(low, high))
     checks.expect(spread <= 1e-9 * diagonal, f"rank {rank}: the eye's spread over the {ranks} ranks is {spread}")
 
-    failures, total = vtkDoubleArray(), vtkDoubleArray()
-    failures.SetNumberOfTuples(1)
-    failures.SetValue(0, len(checks.failures))
-    controller.AllReduce(failures, total, vtkCommunicator.SUM_OP)
+    failed = int(pv_scene.all_reduce([len(checks.failures)], vtkCommunicator.SUM_OP)[0])
     if rank == 0:
-        print("all checks passed" if total.GetValue(0) == 0 else f"{int(total.GetValue(0))} checks failed", flush=True)
+        print("all checks passed" if failed == 0 else f"{failed} checks failed", flush=True)
 
 
 if __name__ == "__main__":

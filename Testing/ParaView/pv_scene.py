@@ -76,6 +76,17 @@ def show_bone_surface(view, reader):
     return display
 
 
+def all_reduce(values, op):
+    """values (floats) reduced element by element over every rank with op (vtkCommunicator.MIN_OP,
+    MAX_OP, SUM_OP); collective over the global controller."""
+    send, receive = vtkDoubleArray(), vtkDoubleArray()
+    for value in values:
+        send.InsertNextValue(value)
+    receive.SetNumberOfTuples(len(values))
+    vtkMultiProcessController.GetGlobalController().AllReduce(send, receive, op)
+    return [receive.GetValue(i) for i in range(len(values))]
+
+
 def whole_bounds(source):
     """The bounds of the source's data on every rank. With pvbatch --symmetric every rank runs the
     script and a proxy's data information is that rank's piece only, so the pieces' bounds are
@@ -88,12 +99,9 @@ def whole_bounds(source):
     # The high ends negated, so that one MIN reduction gives both; a rank without data (its
     # bounds uninitialized, low above high) gives +inf to both.
     empty = any(bounds[2 * a] > bounds[2 * a + 1] for a in range(3))
-    local, whole = vtkDoubleArray(), vtkDoubleArray()
-    local.SetNumberOfTuples(6)
-    for i, value in enumerate(bounds):
-        local.SetValue(i, math.inf if empty else value if i % 2 == 0 else -value)
-    controller.AllReduce(local, whole, vtkCommunicator.MIN_OP)
-    return [whole.GetValue(i) if i % 2 == 0 else -whole.GetValue(i) for i in range(6)]
+    local = [math.inf if empty else value if i % 2 == 0 else -value for i, value in enumerate(bounds)]
+    whole = all_reduce(local, vtkCommunicator.MIN_OP)
+    return [value if i % 2 == 0 else -value for i, value in enumerate(whole)]
 
 
 def place_camera(view, reader):

@@ -166,7 +166,7 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
     (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0, nameOf(config.options.compression),
     (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank, nameOf(m.codec),
-    config.options.trimSpanEnds && !config.options.activePixels ? 1 : 0);
+    spanEncoding(config.options) == RangeEncoding::TrimmedEnds ? 1 : 0);
 }
 
 struct Totals

@@ -39,7 +39,7 @@ import time
 
 from paraview import simple
 from paraview.modules.vtkRemotingViews import vtkPVDefaultPass
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray, vtkUnsignedCharArray
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray
 from vtkmodules.vtkCommonSystem import vtkTimerLog
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 from vtkmodules.vtkRenderingOpenGL2 import vtkCameraPass
@@ -65,12 +65,7 @@ def say(*words):
 
 
 def all_max(values):
-    send, receive = vtkDoubleArray(), vtkDoubleArray()
-    for v in values:
-        send.InsertNextValue(v)
-    receive.SetNumberOfTuples(len(values))
-    CONTROLLER.AllReduce(send, receive, vtkCommunicator.MAX_OP)
-    return [receive.GetValue(i) for i in range(len(values))]
+    return pv_scene.all_reduce(values, vtkCommunicator.MAX_OP)
 
 
 def load1():
