@@ -86,7 +86,13 @@ void AssignmentPolicy::assignSpans(Schedule& schedule, size_t first) const
   }
   else
   {
-    assignEach([](const Span& span, const int32_t* cover) { return cover[paperIndex(span, span.coverCount)]; });
+    // Fast path for assignEach under the paper's rule: for k = 1 the paper's index is 0, the
+    // owner, so no span needs the test of k that would be mispredicted span by span.
+    for (size_t i = first; i < schedule.spans.size(); ++i)
+    {
+      Span& span = schedule.spans[i];
+      span.compositor = schedule.cover(span)[paperIndex(span, span.coverCount)];
+    }
   }
 }
 

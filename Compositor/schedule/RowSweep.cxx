@@ -1,6 +1,7 @@
 #include "schedule/RowSweep.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace slic
 {
@@ -88,6 +89,10 @@ int32_t endRank(uint64_t end)
 
 constexpr uint32_t FixedCover = 8;
 
+// Rows of fewer spans are swept whole rather than by stretches: on a non-host rank's few spans a
+// row, finding the stretches cost more than they saved (Benchmarks.md, "Schedule computation").
+constexpr size_t FewSpans = 16;
+
 // The ranks of the set bits of one word, lowest first, plus base.
 // Fast path for the loop over set bits: with at most FixedCover of them, always FixedCover steps,
 // so the loop's exit is predictable; the entries past coverCount are junk, inside coverRoom's room.
@@ -138,36 +143,38 @@ void FastRowSweep::start(const std::vector<Footprint>& footprints)
   std::sort(arrivals_.begin(), arrivals_.end(),
     [&](int32_t a, int32_t b) { return footprints[a].rows().begin < footprints[b].rows().begin; });
   nextArrival_ = 0;
-  orderKept_ = false;
+  sameEnds_ = false;
 }
 
 void FastRowSweep::appendSpans(
   const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule)
 {
   refreshEnds(footprints, y, window);
-  if (!orderKept_)
+  changed_.clear();
+  if (!inOrder_ && !sortEnds())
   {
-    sortEnds();
+    sameEnds_ = false; // reordered past the insertion sort's budget: sweep it all
   }
+  const bool manySpans = lastSpans_.size() >= FewSpans;
+  const bool regrouped = markSharedColumns(manySpans);
   rowCoverCount_ = 0;
-  markSharedColumns();
-  if (orderKept_ && sharesColumn_ == sweptSharesColumn_)
+  if (!sameEnds_)
   {
-    repeatSweptRow(y, schedule);
-    return;
+    sweepWholeRow(y, schedule);
   }
-  sweptSharesColumn_.swap(sharesColumn_);
-  sweptSpans_.clear();
-  orderKept_ = true;
-  if (activeBits_.size() == 1)
+  else if (changed_.empty() && !regrouped)
   {
-    sweep<true>(y, schedule);
+    repeatSpans(y, schedule);
+  }
+  else if (!manySpans)
+  {
+    sweepWholeRow(y, schedule);
   }
   else
   {
-    sweep<false>(y, schedule);
+    mergeChangedStretches();
+    sweepChangedStretches(y, schedule);
   }
-  schedule.coverRanks.insert(schedule.coverRanks.end(), rowCovers_.begin(), rowCovers_.begin() + rowCoverCount_);
 }
 
 // Fast path for gathering every rank's ends: row y's ends are the previous row's, in their order,
@@ -177,6 +184,7 @@ void FastRowSweep::appendSpans(
 void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window)
 {
   size_t kept = 0;
+  bool inOrder = true;
   for (size_t i = 0; i < ends_.size(); ++i)
   {
     const uint64_t end = ends_[i];
@@ -184,7 +192,7 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
     const RowInterval row = clippedRow(footprints[rank], y, window);
     if (row.isEmpty())
     {
-      orderKept_ = false;
+      sameEnds_ = false;
       if (end & StartBit)
       {
         waiting_.push_back(rank);
@@ -193,7 +201,7 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
     }
     const int32_t columns[2] = { row.x1, row.x0 }; // by index: starts and stops alternate unpredictably
     const uint64_t moved = withColumn(end, columns[end & StartBit]);
-    orderKept_ &= kept == 0 || ends_[kept - 1] < moved; // then sortEnds has nothing to do
+    inOrder &= kept == 0 || ends_[kept - 1] < moved; // then sortEnds has nothing to do
     ends_[kept++] = moved;
   }
   ends_.resize(kept);
@@ -207,7 +215,7 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
     const RowInterval row = clippedRow(footprints[rank], y, window);
     if (!row.isEmpty())
     {
-      orderKept_ = false;
+      inOrder = sameEnds_ = false;
       ends_.push_back(packEnd(row.x0, rank, true));
       ends_.push_back(packEnd(row.x1, rank, false));
     }
@@ -218,12 +226,14 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
   }
   waiting_.resize(stillWaiting);
   std::sort(ends_.begin() + kept, ends_.end());
+  inOrder_ = inOrder;
 }
 
 // Fast path for std::sort of the row's ends: an insertion sort, linear on the nearly sorted ends
 // that refreshEnds leaves. Ends are distinct words, so any sort gives the same order; a row whose
-// order changed a lot falls back to std::sort rather than go quadratic.
-void FastRowSweep::sortEnds()
+// order changed a lot falls back to std::sort rather than go quadratic (and returns false). Each
+// end it moves adds the stretch of positions it moved across to changed_.
+bool FastRowSweep::sortEnds()
 {
   size_t budget = 4 * ends_.size() + 64;
   for (size_t i = 1; i < ends_.size(); ++i)
@@ -235,49 +245,190 @@ void FastRowSweep::sortEnds()
       ends_[j] = ends_[j - 1];
     }
     ends_[j] = end;
+    if (j == i)
+    {
+      continue;
+    }
+    changed_.push_back({ j, i });
     if (i - j > budget)
     {
       std::sort(ends_.begin(), ends_.end());
-      return;
+      return false;
     }
     budget -= i - j;
   }
+  return true;
 }
 
-void FastRowSweep::markSharedColumns()
+// Marks which ends share the previous end's column; returns whether that differs anywhere from
+// the last row (with the same ends), and if asked, adds each position where it does to changed_.
+bool FastRowSweep::markSharedColumns(bool findStretches)
 {
-  sharesColumn_.assign(ends_.size(), 0);
-  for (size_t i = 1; i < ends_.size(); ++i)
+  const size_t count = ends_.size();
+  sharesColumn_.resize(count);
+  for (size_t i = 1; i < count; ++i)
   {
     sharesColumn_[i] = endColumn(ends_[i]) == endColumn(ends_[i - 1]);
   }
+  if (count > 0)
+  {
+    sharesColumn_[0] = 0;
+  }
+  const bool regrouped =
+    sameEnds_ && count > 0 && std::memcmp(sharesColumn_.data(), lastSharesColumn_.data(), count) != 0;
+  if (regrouped && findStretches)
+  {
+    // Fast path for appending a stretch where the flags differ: every position is written, and
+    // only those that differ are kept, so the loop has no branch to mispredict.
+    size_t found = changed_.size();
+    changed_.resize(found + count);
+    for (size_t i = 1; i < count; ++i)
+    {
+      changed_[found] = { i, i };
+      found += sharesColumn_[i] != lastSharesColumn_[i];
+    }
+    changed_.resize(found);
+  }
+  sharesColumn_.swap(lastSharesColumn_);
+  return regrouped;
 }
 
-// Fast path for sweeping a row whose ends keep the last swept row's order and the same runs of
-// shared columns: the sweep would meet the same ranks' ends in the same groups, so it would make
-// the same spans with the same cover sets, only at this row's columns.
-void FastRowSweep::repeatSweptRow(int32_t y, Schedule& schedule)
+// Orders changed_ by position and joins the stretches that overlap.
+void FastRowSweep::mergeChangedStretches()
 {
-  for (const SweptSpan& swept : sweptSpans_)
+  std::sort(changed_.begin(), changed_.end(), [](const Stretch& a, const Stretch& b) { return a.first < b.first; });
+  size_t merged = 0;
+  for (size_t i = 1; i < changed_.size(); ++i)
   {
-    Span& span = schedule.spans.emplace_back();
-    span.y = y;
-    span.x0 = endColumn(ends_[swept.first]);
-    span.x1 = endColumn(ends_[swept.stop]);
-    span.coverBegin = swept.coverBegin;
-    span.coverCount = swept.coverCount;
+    if (changed_[i].first <= changed_[merged].last)
+    {
+      changed_[merged].last = std::max(changed_[merged].last, changed_[i].last);
+    }
+    else
+    {
+      changed_[++merged] = changed_[i];
+    }
+  }
+  changed_.resize(merged + 1);
+}
+
+// Fast path for sweeping a row whose ends keep the last row's order and the same runs of shared
+// columns: the sweep would meet the same ranks' ends in the same groups, so it would make the
+// same spans with the same cover sets, only at this row's columns.
+void FastRowSweep::repeatSpans(int32_t y, Schedule& schedule)
+{
+  for (const RowSpan& last : lastSpans_)
+  {
+    appendRepeated(y, last, schedule);
   }
 }
 
-// ReadableRowSweep's sweep over the sorted ends, with the cover set as bits. Fast path for the
-// bit set in memory: with at most 64 ranks it is one word in a register (OneWord).
-template <bool OneWord>
-void FastRowSweep::sweep(int32_t y, Schedule& schedule)
+// The same for the last row's spans from `next` on that stop before position `end`, into
+// rowSpans_ as well; advances next past them.
+void FastRowSweep::repeatSpansBefore(
+  int32_t y, const RowSpan*& next, const RowSpan* spansEnd, size_t end, Schedule& schedule)
 {
-  uint64_t word = 0;
-  uint32_t active = 0;
-  size_t next = 0;
-  while (next < ends_.size())
+  for (; next != spansEnd && next->stop < end; ++next)
+  {
+    appendRepeated(y, *next, schedule);
+    rowSpans_.push_back(*next);
+  }
+}
+
+void FastRowSweep::appendRepeated(int32_t y, const RowSpan& last, Schedule& schedule)
+{
+  Span& span = schedule.spans.emplace_back();
+  span.y = y;
+  span.x0 = endColumn(ends_[last.first]);
+  span.x1 = endColumn(ends_[last.stop]);
+  span.coverBegin = last.coverBegin;
+  span.coverCount = last.coverCount;
+}
+
+void FastRowSweep::sweepWholeRow(int32_t y, Schedule& schedule)
+{
+  rowSpans_.clear();
+  if (activeBits_.size() == 1)
+  {
+    sweep<true>(y, 0, ends_.size(), 0, schedule);
+  }
+  else
+  {
+    sweep<false>(y, 0, ends_.size(), 0, schedule);
+  }
+  lastSpans_.swap(rowSpans_);
+  schedule.coverRanks.insert(schedule.coverRanks.end(), rowCovers_.begin(), rowCovers_.begin() + rowCoverCount_);
+  sameEnds_ = true;
+}
+
+// Fast path for sweeping a row whose ends are the last row's, changed only in the stretches of
+// changed_: the last row's spans that end before a stretch or begin after it meet the same ends in
+// the same groups, so they are repeated, and the sweep runs only across the stretches. It starts
+// from the cover set of the last span repeated before it: the ends before that span's stop are the
+// last row's, reordered at most among themselves, so the cover set there is the last row's too.
+void FastRowSweep::sweepChangedStretches(int32_t y, Schedule& schedule)
+{
+  const RowSpan* const spans = lastSpans_.data();
+  const RowSpan* const spansEnd = spans + lastSpans_.size();
+  const RowSpan* next = spans; // the last row's spans before it are done
+  rowSpans_.clear();
+  for (size_t stretch = 0; stretch < changed_.size();)
+  {
+    repeatSpansBefore(y, next, spansEnd, changed_[stretch].first, schedule);
+    const RowSpan* const before = next;
+    do // through every stretch that no repeated span separates from this one
+    {
+      for (const size_t changedLast = changed_[stretch].last; next != spansEnd && next->first <= changedLast;)
+      {
+        ++next;
+      }
+      ++stretch;
+    } while (stretch < changed_.size() && next != spansEnd && next->stop >= changed_[stretch].first);
+    if (next == spansEnd)
+    {
+      stretch = changed_.size(); // the sweep runs to the row's last end
+    }
+    const uint32_t active = startFrom(before == spans ? nullptr : before - 1, schedule);
+    const size_t from = before == spans ? 0 : before[-1].stop;
+    const size_t to = next == spansEnd ? ends_.size() : next->first;
+    if (activeBits_.size() == 1)
+    {
+      sweep<true>(y, from, to, active, schedule);
+    }
+    else
+    {
+      sweep<false>(y, from, to, active, schedule);
+    }
+  }
+  std::fill(activeBits_.begin(), activeBits_.end(), 0);
+  repeatSpansBefore(y, next, spansEnd, ends_.size(), schedule);
+  lastSpans_.swap(rowSpans_);
+  schedule.coverRanks.insert(schedule.coverRanks.end(), rowCovers_.begin(), rowCovers_.begin() + rowCoverCount_);
+}
+
+// The cover set at the stop of the last row's span `before` (none: empty) into activeBits_;
+// returns its size.
+uint32_t FastRowSweep::startFrom(const RowSpan* before, const Schedule& schedule)
+{
+  std::fill(activeBits_.begin(), activeBits_.end(), 0);
+  const uint32_t active = before ? before->coverCount : 0;
+  const int32_t* cover = before ? schedule.coverRanks.data() + before->coverBegin : nullptr;
+  for (uint32_t i = 0; i < active; ++i)
+  {
+    activeBits_[cover[i] / 64] |= uint64_t{ 1 } << (cover[i] % 64);
+  }
+  return active;
+}
+
+// ReadableRowSweep's sweep over the sorted ends [from, to), with the cover set as bits, starting
+// from the `active` ranks of activeBits_; the spans go to rowSpans_ too. Fast path for the bit set in
+// memory: with at most 64 ranks it is one word in a register (OneWord).
+template <bool OneWord>
+void FastRowSweep::sweep(int32_t y, size_t from, size_t to, uint32_t active, Schedule& schedule)
+{
+  uint64_t word = OneWord ? activeBits_[0] : 0;
+  size_t next = from;
+  while (next < to)
   {
     const int32_t x = endColumn(ends_[next]);
     const size_t first = next;
@@ -307,7 +458,7 @@ void FastRowSweep::sweep(int32_t y, Schedule& schedule)
       {
         writeCover(activeBits_, active, cover);
       }
-      sweptSpans_.push_back({ uint32_t(first), uint32_t(next),
+      rowSpans_.push_back({ uint32_t(first), uint32_t(next),
         uint32_t(schedule.coverRanks.size() + rowCoverCount_), active });
       appendSpan(y, x, endColumn(ends_[next]), active, schedule);
     }

@@ -34,12 +34,14 @@ private:
   std::vector<int32_t> cover_; // the ranks covering the row at the sweep's column, sorted
 };
 
-// Fast path for ReadableRowSweep, with five changes, each labelled where it is made:
+// Fast path for ReadableRowSweep, with six changes, each labelled where it is made:
 // - a row starts from the previous row's ends in their order, which an insertion sort repairs in
 //   near-linear time (neighbouring rows cross nearly the same edges at nearly the same columns),
 //   instead of gathering and sorting every rank's ends, and not sorted at all when still in order;
-// - a row whose ends come in the last swept row's order, sharing columns where it shared them, has
-//   that row's cover sets span for span, so it repeats them without a sweep;
+// - a row whose ends come in the last row's order, sharing columns where it shared them, has that
+//   row's cover sets span for span, so it repeats them without a sweep;
+// - a row whose ends are the last row's, reordered or regrouped only in a few stretches, repeats
+//   the last row's spans between those stretches and sweeps only across them;
 // - an end is one 64-bit word (column, rank, start), so sorting compares integers;
 // - the cover set is a bitmask, sorted for free, instead of a sorted vector;
 // - a cover set of up to 8 ranks is written in a fixed number of steps.
@@ -53,27 +55,42 @@ public:
   void appendSpans(const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule);
 
 private:
-  // A span of the last swept row, by the ends that bound it: ends_[first] begins it, ends_[stop]
-  // ends it; its cover set is in Schedule::coverRanks.
-  struct SweptSpan
+  // A span of the last row, by the ends that bound it: ends_[first] begins it, ends_[stop] ends
+  // it; its cover set is in Schedule::coverRanks.
+  struct RowSpan
   {
     uint32_t first, stop, coverBegin, coverCount;
   };
+  // Positions [first, last] of ends_ where this row's ends differ from the last row's, in rank or
+  // in grouping by column.
+  struct Stretch
+  {
+    size_t first, last;
+  };
 
   void refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
-  void sortEnds();
-  void markSharedColumns();
-  void repeatSweptRow(int32_t y, Schedule& schedule);
+  bool sortEnds();
+  bool markSharedColumns(bool findStretches);
+  void mergeChangedStretches();
+  void repeatSpans(int32_t y, Schedule& schedule);
+  void repeatSpansBefore(int32_t y, const RowSpan*& next, const RowSpan* spansEnd, size_t end, Schedule& schedule);
+  void appendRepeated(int32_t y, const RowSpan& last, Schedule& schedule);
+  void sweepWholeRow(int32_t y, Schedule& schedule);
+  void sweepChangedStretches(int32_t y, Schedule& schedule);
+  uint32_t startFrom(const RowSpan* before, const Schedule& schedule);
   template <bool OneWord>
-  void sweep(int32_t y, Schedule& schedule);
+  void sweep(int32_t y, size_t from, size_t to, uint32_t active, Schedule& schedule);
   int32_t* coverRoom(uint32_t coverCount);
   void appendSpan(int32_t y, int32_t x0, int32_t x1, uint32_t coverCount, Schedule& schedule);
 
   std::vector<uint64_t> ends_;       // packed; carried from row to row
-  bool orderKept_ = false;           // ends_ holds the last swept row's ends, in their order
-  std::vector<uint8_t> sharesColumn_;      // sharesColumn_[i]: ends_[i] has ends_[i - 1]'s column
-  std::vector<uint8_t> sweptSharesColumn_; // the same for the last swept row
-  std::vector<SweptSpan> sweptSpans_;      // the last swept row's spans
+  bool inOrder_ = false;             // ends_ came from the last row in its order, still sorted
+  bool sameEnds_ = false;            // ends_ holds exactly the last row's ends (order aside)
+  std::vector<uint8_t> sharesColumn_;     // sharesColumn_[i]: ends_[i] has ends_[i - 1]'s column
+  std::vector<uint8_t> lastSharesColumn_; // the same for the last row
+  std::vector<RowSpan> lastSpans_;   // the last row's spans
+  std::vector<RowSpan> rowSpans_;    // this row's, while it is swept
+  std::vector<Stretch> changed_;     // where this row's ends differ from the last row's, in order
   std::vector<int32_t> arrivals_;    // ranks with a footprint, by first row
   size_t nextArrival_ = 0;           // arrivals_[nextArrival_..] have not begun yet
   std::vector<int32_t> waiting_;     // ranks whose rows have begun that have no ends on this row
