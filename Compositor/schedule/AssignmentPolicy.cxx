@@ -76,23 +76,19 @@ void AssignmentPolicy::assignSpans(Schedule& schedule, size_t first) const
     for (size_t i = first; i < schedule.spans.size(); ++i)
     {
       Span& span = schedule.spans[i];
-      const int32_t* cover = schedule.cover(span);
-      span.compositor = span.coverCount == 1 ? cover[0] : choose(span, cover);
+      span.compositor = choose(span, schedule.cover(span));
     }
   };
   if (rule_ == AssignmentRule::HostAware)
   {
-    assignEach([this](const Span& span, const int32_t* cover) { return hostAwareChoice(span, cover); });
+    assignEach([this](const Span& span, const int32_t* cover)
+      { return span.coverCount == 1 ? cover[0] : hostAwareChoice(span, cover); });
   }
   else
   {
-    // Fast path for assignEach under the paper's rule: for k = 1 the paper's index is 0, the
-    // owner, so no span needs the test of k that would be mispredicted span by span.
-    for (size_t i = first; i < schedule.spans.size(); ++i)
-    {
-      Span& span = schedule.spans[i];
-      span.compositor = schedule.cover(span)[paperIndex(span, span.coverCount)];
-    }
+    // No test of k: for k = 1 the paper's index is 0, the owner, and a test per span would be
+    // mispredicted span by span.
+    assignEach([](const Span& span, const int32_t* cover) { return cover[paperIndex(span, span.coverCount)]; });
   }
 }
 

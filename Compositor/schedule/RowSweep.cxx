@@ -149,9 +149,9 @@ void FastRowSweep::start(const std::vector<Footprint>& footprints)
 void FastRowSweep::appendSpans(
   const std::vector<Footprint>& footprints, int32_t y, RowInterval window, Schedule& schedule)
 {
-  refreshEnds(footprints, y, window);
+  const bool inOrder = refreshEnds(footprints, y, window);
   changed_.clear();
-  if (!inOrder_ && !sortEnds())
+  if (!inOrder && !sortEnds())
   {
     sameEnds_ = false; // reordered past the insertion sort's budget: sweep it all
   }
@@ -180,8 +180,8 @@ void FastRowSweep::appendSpans(
 // Fast path for gathering every rank's ends: row y's ends are the previous row's, in their order,
 // with row y's columns; then those of the ranks that arrive or come back (a row of a footprint can
 // be empty, or outside the window), sorted among themselves at the end. Only ranks whose rows have
-// begun are looked at.
-void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window)
+// begun are looked at. Returns whether the ends came out still in order.
+bool FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window)
 {
   size_t kept = 0;
   bool inOrder = true;
@@ -226,7 +226,7 @@ void FastRowSweep::refreshEnds(const std::vector<Footprint>& footprints, int32_t
   }
   waiting_.resize(stillWaiting);
   std::sort(ends_.begin() + kept, ends_.end());
-  inOrder_ = inOrder;
+  return inOrder;
 }
 
 // Fast path for std::sort of the row's ends: an insertion sort, linear on the nearly sorted ends
@@ -348,17 +348,16 @@ void FastRowSweep::appendRepeated(int32_t y, const RowSpan& last, Schedule& sche
 void FastRowSweep::sweepWholeRow(int32_t y, Schedule& schedule)
 {
   rowSpans_.clear();
-  if (activeBits_.size() == 1)
-  {
-    sweep<true>(y, 0, ends_.size(), 0, schedule);
-  }
-  else
-  {
-    sweep<false>(y, 0, ends_.size(), 0, schedule);
-  }
+  sweepEnds(y, 0, ends_.size(), 0, schedule);
+  finishRow(schedule);
+  sameEnds_ = true;
+}
+
+// This row's spans become the last row's, and its cover sets join the schedule.
+void FastRowSweep::finishRow(Schedule& schedule)
+{
   lastSpans_.swap(rowSpans_);
   schedule.coverRanks.insert(schedule.coverRanks.end(), rowCovers_.begin(), rowCovers_.begin() + rowCoverCount_);
-  sameEnds_ = true;
 }
 
 // Fast path for sweeping a row whose ends are the last row's, changed only in the stretches of
@@ -391,19 +390,11 @@ void FastRowSweep::sweepChangedStretches(int32_t y, Schedule& schedule)
     const uint32_t active = startFrom(before == spans ? nullptr : before - 1, schedule);
     const size_t from = before == spans ? 0 : before[-1].stop;
     const size_t to = next == spansEnd ? ends_.size() : next->first;
-    if (activeBits_.size() == 1)
-    {
-      sweep<true>(y, from, to, active, schedule);
-    }
-    else
-    {
-      sweep<false>(y, from, to, active, schedule);
-    }
+    sweepEnds(y, from, to, active, schedule);
   }
   std::fill(activeBits_.begin(), activeBits_.end(), 0);
   repeatSpansBefore(y, next, spansEnd, ends_.size(), schedule);
-  lastSpans_.swap(rowSpans_);
-  schedule.coverRanks.insert(schedule.coverRanks.end(), rowCovers_.begin(), rowCovers_.begin() + rowCoverCount_);
+  finishRow(schedule);
 }
 
 // The cover set at the stop of the last row's span `before` (none: empty) into activeBits_;
@@ -418,6 +409,18 @@ uint32_t FastRowSweep::startFrom(const RowSpan* before, const Schedule& schedule
     activeBits_[cover[i] / 64] |= uint64_t{ 1 } << (cover[i] % 64);
   }
   return active;
+}
+
+void FastRowSweep::sweepEnds(int32_t y, size_t from, size_t to, uint32_t active, Schedule& schedule)
+{
+  if (activeBits_.size() == 1)
+  {
+    sweep<true>(y, from, to, active, schedule);
+  }
+  else
+  {
+    sweep<false>(y, from, to, active, schedule);
+  }
 }
 
 // ReadableRowSweep's sweep over the sorted ends [from, to), with the cover set as bits, starting

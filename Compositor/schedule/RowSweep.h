@@ -68,7 +68,7 @@ private:
     size_t first, last;
   };
 
-  void refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
+  bool refreshEnds(const std::vector<Footprint>& footprints, int32_t y, RowInterval window);
   bool sortEnds();
   bool markSharedColumns(bool findStretches);
   void mergeChangedStretches();
@@ -78,13 +78,14 @@ private:
   void sweepWholeRow(int32_t y, Schedule& schedule);
   void sweepChangedStretches(int32_t y, Schedule& schedule);
   uint32_t startFrom(const RowSpan* before, const Schedule& schedule);
+  void finishRow(Schedule& schedule);
+  void sweepEnds(int32_t y, size_t from, size_t to, uint32_t active, Schedule& schedule);
   template <bool OneWord>
   void sweep(int32_t y, size_t from, size_t to, uint32_t active, Schedule& schedule);
   int32_t* coverRoom(uint32_t coverCount);
   void appendSpan(int32_t y, int32_t x0, int32_t x1, uint32_t coverCount, Schedule& schedule);
 
   std::vector<uint64_t> ends_;       // packed; carried from row to row
-  bool inOrder_ = false;             // ends_ came from the last row in its order, still sorted
   bool sameEnds_ = false;            // ends_ holds exactly the last row's ends (order aside)
   std::vector<uint8_t> sharesColumn_;     // sharesColumn_[i]: ends_[i] has ends_[i - 1]'s column
   std::vector<uint8_t> lastSharesColumn_; // the same for the last row
