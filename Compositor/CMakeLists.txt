@@ -13,6 +13,7 @@ add_library(slic
   schedule/ScheduleBuilder.cxx
   schedule/VisibilityOrder.cxx
   image/ActivePixels.cxx
+  image/DrawnRegion.cxx
   image/MessageCompression.cxx
   image/Image.cxx
   image/PixelAudit.cxx

@@ -127,6 +127,31 @@ void Footprint::clear()
   rows_.clear();
 }
 
+void Footprint::clipTo(const PixelRect& rect)
+{
+  if (rect.isEmpty())
+  {
+    clear();
+    return;
+  }
+  const int32_t begin = std::max(first_, rect.y0);
+  const int32_t end = std::min(first_ + static_cast<int32_t>(rows_.size()), rect.y1);
+  if (begin >= end)
+  {
+    clear();
+    return;
+  }
+  rows_.erase(rows_.begin() + (end - first_), rows_.end());
+  rows_.erase(rows_.begin(), rows_.begin() + (begin - first_));
+  first_ = begin;
+  for (RowInterval& row : rows_)
+  {
+    row = { std::max(row.x0, rect.x0), std::min(row.x1, rect.x1) };
+    row = row.isEmpty() ? RowInterval{} : row;
+  }
+  trimEmptyRows();
+}
+
 int64_t Footprint::pixelCount() const
 {
   int64_t count = 0;

@@ -28,6 +28,18 @@ struct RowRange
   bool isEmpty() const { return end <= begin; }
 };
 
+// Columns [x0, x1) of rows [y0, y1): where a rank's image holds data (strategy/FrameAgreement.h).
+struct PixelRect
+{
+  int32_t x0 = 0, y0 = 0;
+  int32_t x1 = 0, y1 = 0; // exclusive
+  bool isEmpty() const { return x1 <= x0 || y1 <= y0; }
+  bool operator==(const PixelRect& other) const
+  {
+    return x0 == other.x0 && y0 == other.y0 && x1 == other.x1 && y1 == other.y1;
+  }
+};
+
 // A convex polygon's edges prepared for crossing many horizontal lines. Every rank evaluates the
 // crossings with the same code on the same doubles, so their spans agree to the pixel.
 class HullEdges
@@ -60,6 +72,8 @@ public:
   // Rasterises the hull into rows [window.begin, window.end) of a width x height viewport.
   void rasterize(const Polygon& hull, int width, int height, int margin, RowRange window);
   void clear();
+  // Keeps only the pixels inside rect.
+  void clipTo(const PixelRect& rect);
 
   RowRange rows() const { return { first_, first_ + static_cast<int32_t>(rows_.size()) }; }
   RowInterval row(int32_t y) const

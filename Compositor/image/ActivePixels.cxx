@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace slic
 {
@@ -42,6 +43,62 @@ size_t backgroundBefore(const uint8_t* color, const float* depth, size_t start, 
   return end - first;
 }
 
+// Fast path for stretch() and backgroundBefore() over background in over mode: pixels as whole
+// words, four at a time, so that a background stretch costs one test per four pixels.
+template <size_t PixelBytes>
+bool isClear(const uint8_t* pixel)
+{
+  using Word = std::conditional_t<PixelBytes == 4, uint32_t, uint64_t>;
+  Word words[PixelBytes / sizeof(Word)];
+  std::memcpy(words, pixel, PixelBytes);
+  Word any = 0;
+  for (const Word word : words)
+  {
+    any |= word;
+  }
+  return any == 0;
+}
+
+template <size_t PixelBytes>
+size_t leadingClear(const uint8_t* color, size_t count)
+{
+  size_t n = 0;
+  for (; n + 4 <= count; n += 4)
+  {
+    const uint8_t* four = color + n * PixelBytes;
+    if (!(isClear<PixelBytes>(four) & isClear<PixelBytes>(four + PixelBytes) &
+          isClear<PixelBytes>(four + 2 * PixelBytes) & isClear<PixelBytes>(four + 3 * PixelBytes)))
+    {
+      break;
+    }
+  }
+  while (n < count && isClear<PixelBytes>(color + n * PixelBytes))
+  {
+    ++n;
+  }
+  return n;
+}
+
+template <size_t PixelBytes>
+size_t trailingClear(const uint8_t* color, size_t count)
+{
+  size_t n = 0;
+  for (; n + 4 <= count; n += 4)
+  {
+    const uint8_t* four = color + (count - n - 4) * PixelBytes;
+    if (!(isClear<PixelBytes>(four) & isClear<PixelBytes>(four + PixelBytes) &
+          isClear<PixelBytes>(four + 2 * PixelBytes) & isClear<PixelBytes>(four + 3 * PixelBytes)))
+    {
+      break;
+    }
+  }
+  while (n < count && isClear<PixelBytes>(color + (count - n - 1) * PixelBytes))
+  {
+    ++n;
+  }
+  return n;
+}
+
 uint8_t* writeRecord(uint8_t* out, size_t background, const uint8_t* color, const float* depth, size_t first,
   size_t active, size_t colorBytes)
 {
@@ -58,6 +115,24 @@ uint8_t* writeRecord(uint8_t* out, size_t background, const uint8_t* color, cons
   return out;
 }
 } // namespace
+
+size_t leadingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout)
+{
+  if (!layout.hasDepth())
+  {
+    return layout.colorBytes() == 4 ? leadingClear<4>(color, count) : leadingClear<16>(color, count);
+  }
+  return stretch(color, depth, 0, count, layout.colorBytes(), true);
+}
+
+size_t trailingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout)
+{
+  if (!layout.hasDepth())
+  {
+    return layout.colorBytes() == 4 ? trailingClear<4>(color, count) : trailingClear<16>(color, count);
+  }
+  return backgroundBefore(color, depth, 0, count, layout.colorBytes());
+}
 
 size_t activePixelCapacity(size_t pixels, const PixelLayout& layout)
 {
@@ -98,12 +173,13 @@ uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t coun
   }
   const size_t colorBytes = layout.colorBytes();
   const float* depthOrNull = layout.hasDepth() ? depth : nullptr;
-  const size_t lead = stretch(color, depthOrNull, 0, count, colorBytes, true);
+  const size_t lead = leadingBackground(color, depthOrNull, count, layout);
   if (lead == count)
   {
     return count > 0 ? writeRecord(out, count, color, depthOrNull, 0, 0, colorBytes) : out;
   }
-  const size_t tail = backgroundBefore(color, depthOrNull, lead, count, colorBytes);
+  const size_t tail = trailingBackground(color + lead * colorBytes, depthOrNull ? depthOrNull + lead : nullptr,
+    count - lead, layout);
   out = writeRecord(out, lead, color, depthOrNull, lead, count - lead - tail, colorBytes);
   return tail > 0 ? writeRecord(out, tail, color, depthOrNull, count, 0, colorBytes) : out;
 }

@@ -19,6 +19,11 @@
 namespace slic
 {
 
+// The background pixels at the start (leadingBackground) or the end (trailingBackground) of count
+// pixels: count when all are background. Read from that end in, one pixel past the background.
+size_t leadingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout);
+size_t trailingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout);
+
 // The most bytes an encoding of pixels pixels can take (alternating single pixels).
 size_t activePixelCapacity(size_t pixels, const PixelLayout& layout);
 

@@ -7,11 +7,15 @@ namespace slic
 {
 
 void FrameScheduler::compute(const std::vector<Box>& bounds, const ViewGeometry& view, int32_t rank,
-  bool wholeFrame, const AssignmentPolicy& policy)
+  bool wholeFrame, const AssignmentPolicy& policy, const std::vector<PixelRect>& drawn)
 {
   const auto rasterize = [&](size_t owner, RowRange window) {
     projectBox(bounds[owner], view.viewProjection, view.width, view.height, projection_, hull_);
     footprints_[owner].rasterize(hull_, view.width, view.height, view.marginPixels, window);
+    if (!drawn.empty())
+    {
+      footprints_[owner].clipTo(drawn[owner]);
+    }
   };
   footprints_.resize(bounds.size());
   rasterize(size_t(rank), { 0, view.height });

@@ -27,8 +27,9 @@ class FrameScheduler
 {
 public:
   explicit FrameScheduler(ScheduleBuilder::Sweep sweep = ScheduleBuilder::Sweep::Fast) : builder_(sweep) {}
+  // drawn: every rank's drawn region, to which its footprint is clipped; empty for none.
   void compute(const std::vector<Box>& bounds, const ViewGeometry& view, int32_t rank, bool wholeFrame,
-    const AssignmentPolicy& policy);
+    const AssignmentPolicy& policy, const std::vector<PixelRect>& drawn = {});
 
   // What every rank computes alike, as one number: every box's hull and whole footprint and the
   // visibility order. Ranks compare it to prove their arithmetic agrees (it rasterises every

@@ -2,6 +2,7 @@
 
 #include "geometry/Projection.h"
 #include "geometry/Viewpoint.h"
+#include "image/DrawnRegion.h"
 #include "schedule/Checksum.h"
 #include "schedule/VisibilityOrder.h"
 
@@ -140,6 +141,32 @@ AgreementRecord recordOf(const FrameDescription& frame, PixelFormat format, int 
   const double bounds[6] = { box.min.x(), box.max.x(), box.min.y(), box.max.y(), box.min.z(), box.max.z() };
   std::memcpy(record.box, bounds, sizeof(bounds));
   return record;
+}
+
+// This rank's drawn region into its record, where its own box and camera can be projected and
+// its images passed their checks.
+void measureDrawnRegion(const FrameDescription& frame, const ConstImageView& local, int rank, ProblemSet problems,
+  Footprint& scanned, AgreementRecord& record)
+{
+  const size_t own = frame.boundsScope == FrameDescription::BoundsScope::EveryRank ? size_t(rank) : 0;
+  if (!problems.isEmpty() || own >= frame.bounds.size() || !frame.bounds[own].isFinite() ||
+    !nearPlaneInFront({ frame.bounds[own] }, frame.viewProjection))
+  {
+    return;
+  }
+  scanned.rasterize(projectBox(frame.bounds[own], frame.viewProjection, frame.width, frame.height), frame.width,
+    frame.height, frame.marginPixels + 1, { 0, frame.height });
+  const PixelRect region = drawnRegion(local, { local.format, frame.mode }, scanned);
+  const int32_t corners[4] = { region.x0, region.y0, region.x1, region.y1 };
+  std::memcpy(record.drawn, corners, sizeof(corners));
+  record.drawnMeasured = 1;
+}
+
+// A rank's drawn region as its record has it: the whole image where it did not measure one.
+PixelRect drawnRegionOf(const AgreementRecord& record, const FrameDescription& frame)
+{
+  const PixelRect whole{ 0, 0, frame.width, frame.height };
+  return record.drawnMeasured ? PixelRect{ record.drawn[0], record.drawn[1], record.drawn[2], record.drawn[3] } : whole;
 }
 
 Eigen::Matrix4d matrixOf(const AgreementRecord& record)
@@ -284,8 +311,17 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
   checkOwnDescription(frame, communicator.size(), problems);
 
   prepared.records.resize(size_t(communicator.size()));
-  const AgreementRecord mine = recordOf(frame, local.format, rank, problems);
+  AgreementRecord mine = recordOf(frame, local.format, rank, problems);
+  if (support.measuresDrawnRegion)
+  {
+    measureDrawnRegion(frame, local, rank, problems, prepared.scanned, mine);
+  }
   communicator.allGather(&mine, sizeof(mine), prepared.records.data());
+  prepared.drawn.clear();
+  for (size_t r = 0; support.measuresDrawnRegion && r < prepared.records.size(); ++r)
+  {
+    prepared.drawn.push_back(drawnRegionOf(prepared.records[r], frame));
+  }
 
   prepared.description = frame;
   prepared.layout = { local.format, frame.mode };

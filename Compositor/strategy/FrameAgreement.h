@@ -9,6 +9,7 @@
 // the position, focal point and view-up the other ranks receive). A rank whose own camera puts a
 // block's corner more than CameraTolerancePixels from where the host's does rendered another view;
 // it reports that with its statistics after the exchange, so the check costs no collective.
+#include "geometry/Footprint.h"
 #include "image/SpanPacking.h"
 #include "strategy/Frame.h"
 #include "strategy/Verdict.h"
@@ -29,6 +30,8 @@ struct AgreementRecord
   uint64_t boundsHash = 0; // every rank's bounds as this rank passed them (BoundsScope::EveryRank)
   double viewProjection[16] = {};
   double box[6] = {};
+  int32_t drawn[4] = {};      // x0, y0, x1, y1 of this rank's drawn region, where measured
+  uint64_t drawnMeasured = 0; // 1 when drawn holds it
 };
 
 // A frame as every rank agreed on it, with what every strategy derives from it.
@@ -41,7 +44,11 @@ struct PreparedFrame
   Verdict verdict;                  // the same on every rank; clean when the frame can be composited
   ProblemSet deferred;              // this rank's problems that travel with its statistics
   std::vector<AgreementRecord> records; // every rank's, in rank order
+  // Every rank's drawn region (image/DrawnRegion.h) where the strategy asked for it, the whole
+  // image for a rank that did not measure one; empty when the strategy did not ask.
+  std::vector<PixelRect> drawn;
   double agreementSeconds = 0.0;
+  Footprint scanned; // scratch, reused: where this rank looks for its drawn region
 };
 
 struct StrategySupport
@@ -50,9 +57,13 @@ struct StrategySupport
   bool rgba8 = true;
   bool rgba32f = true;
   bool zbuffer = true;
+  bool measuresDrawnRegion = false; // whether the agreement gathers every rank's drawn region
 };
 
-// Collective. A bad frame does not throw: prepared.verdict says what is wrong, the same on every
+// Collective. With support.measuresDrawnRegion each rank finds its drawn region within its own
+// footprint under its own camera, dilated by one pixel more than the margin: the host's camera
+// is within CameraTolerancePixels of it, so no pixel of the host-camera footprint is missed.
+// A bad frame does not throw: prepared.verdict says what is wrong, the same on every
 // rank. callerProblems are this rank's own (the VTK layer's), agreed in the same collective.
 void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
   const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared);

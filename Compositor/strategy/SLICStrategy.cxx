@@ -210,14 +210,15 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const FrameDescription& had = scheduledFor_;
   const bool sameInputs = options_.reuseSchedule && hasSchedule_ && had.width == d.width && had.height == d.height &&
     had.marginPixels == d.marginPixels && had.hostRank == d.hostRank && had.viewProjection == d.viewProjection &&
-    had.bounds == d.bounds;
+    had.bounds == d.bounds && scheduledForDrawn_ == frame.drawn;
   if (sameInputs)
   {
     return;
   }
   hasSchedule_ = false;
-  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy);
+  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy, frame.drawn);
   scheduledFor_ = d;
+  scheduledForDrawn_ = frame.drawn;
   hasSchedule_ = true;
 }
 

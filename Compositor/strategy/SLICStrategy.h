@@ -21,7 +21,7 @@ class SLICStrategy final : public Strategy
 {
 public:
   SLICStrategy(Communicator& communicator, const StrategyOptions& options);
-  StrategySupport support() const override { return { "slic", true, true, true }; }
+  StrategySupport support() const override { return { "slic", true, true, true, options_.clipToDrawnRegion }; }
 
   // The last frame's schedule on this rank: its own spans, or every span on the host.
   const Schedule& schedule() const { return scheduler_.schedule(); }
@@ -86,6 +86,7 @@ private:
   StrategyOptions options_;
   FrameScheduler scheduler_;
   FrameDescription scheduledFor_; // what the schedule was computed for, while hasSchedule_
+  std::vector<PixelRect> scheduledForDrawn_;
   bool hasSchedule_ = false;
   RangeCodec codec_;
   MessageCompressor compressor_; // this frame's codec for every message

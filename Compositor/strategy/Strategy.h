@@ -34,6 +34,11 @@ struct StrategyOptions
   // order must hash alike (slic), so that arithmetic that differs between ranks (another
   // compiler, CPU or libm) is an error rather than a schedule that does not match.
   bool checkAgreement = false;
+  // Clip each rank's footprint to the rectangle around what it drew (slic), gathered in the
+  // frame's agreement: where a block's projection holds no data, no span is made, so a rank
+  // that drew nothing there neither sends nor composites it. Costs a scan of the background
+  // inside each rank's own footprint.
+  bool clipToDrawnRegion = false;
   // Keep the schedule while the camera, bounds, size, margin and host are those it was made for
   // (slic): a time series played with a fixed camera schedules once.
   bool reuseSchedule = true;

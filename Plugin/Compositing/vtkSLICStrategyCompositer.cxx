@@ -263,6 +263,7 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
   slic::StrategyOptions options;
   options.activePixels = self.ActivePixelEncoding;
   options.trimSpanEnds = true; // SLIC's dense spans: the same image, without their ends' background
+  options.clipToDrawnRegion = true; // SLIC: no spans where a block drew nothing, the same image
   options.radixK = self.GetRadixK();
   options.assignment = self.GetHostAwareAssignment() ? slic::AssignmentRule::HostAware : slic::AssignmentRule::Paper;
   options.checkFootprints = self.FootprintCheck;

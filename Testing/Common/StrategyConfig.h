@@ -18,6 +18,7 @@ struct StrategyConfig
     text += options.activePixels ? "+rle" : "";
     text += spanEncoding(options) == RangeEncoding::TrimmedEnds ? "+trim" : "";
     text += name == "slic" && options.assignment == AssignmentRule::Paper ? "+paper" : "";
+    text += options.clipToDrawnRegion ? "+clip" : "";
     text += options.checkFootprints ? "+footprint-check" : "";
     text += name == "radix-k" && options.radixK != StrategyOptions().radixK ? "+k" + std::to_string(options.radixK) : "";
     text += options.compression != Compression::Off ? std::string("+") + nameOf(options.compression) : "";
@@ -38,8 +39,8 @@ inline StrategyOptions checkedOptions(bool activePixels, Compression compression
 
 // Every compositing strategy, dense and active-pixel encoded; radix-k also at k = 2 and k = 3;
 // SLIC with each codec and direct send with LZ4 (the codecs sit below every strategy alike, so
-// one baseline stands for the others), and with its dense spans' ends trimmed. Tests count pixels
-// outside the footprints always.
+// one baseline stands for the others), with its dense spans' ends trimmed, and with its footprints
+// clipped to the drawn regions. Tests count pixels outside the footprints always.
 inline std::vector<StrategyConfig> allStrategyConfigs()
 {
   std::vector<StrategyConfig> configs;
@@ -74,7 +75,13 @@ inline std::vector<StrategyConfig> allStrategyConfigs()
     StrategyOptions trimmed = checkedOptions(false, compression);
     trimmed.trimSpanEnds = true;
     configs.push_back({ "slic", trimmed });
+    trimmed.clipToDrawnRegion = true;
+    configs.push_back({ "slic", trimmed });
   }
+  // And with footprints clipped to what each rank drew, as the VTK layer runs them, encoded too.
+  StrategyOptions clippedEncoded = checkedOptions(true);
+  clippedEncoded.clipToDrawnRegion = true;
+  configs.push_back({ "slic", clippedEncoded });
   return configs;
 }
 

@@ -2,6 +2,8 @@
 // encoded, over and z-buffer, on odd sizes, both formats, with ranks without data, with fully
 // transparent images, with background inside the footprints, and with the host on the last rank.
 #include "MPICase.h"
+#include "RandomCases.h"
+#include "strategy/SLICStrategy.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <random>
 
 using namespace slic;
 using namespace slic::testing;
@@ -211,3 +214,118 @@ TEST(Strategies, RepeatedFramesOfChangingSizeReuseBuffersCorrectly)
     }
   }
 }
+
+namespace
+{
+// Background over most of a block's image, as a real volume leaves it, differently on every rank:
+// all of it, everything outside a random rectangle, or a random hatching besides.
+void clearRandomly(const ImageView& image, std::mt19937_64& random)
+{
+  const auto below = [&](int n) { return n > 0 ? int(random() % uint64_t(n)) : 0; };
+  const int kind = below(4);
+  const int x0 = below(image.width), y0 = below(image.height);
+  const int x1 = x0 + 1 + below(image.width - x0), y1 = y0 + 1 + below(image.height - y0);
+  const int hatch = 2 + below(9);
+  const size_t pixelBytes = colorBytesPerPixel(image.format);
+  for (int y = 0; y < image.height; ++y)
+  {
+    for (int x = 0; x < image.width; ++x)
+    {
+      const bool inside = x >= x0 && x < x1 && y >= y0 && y < y1;
+      if (kind == 0 || (kind >= 2 && !inside) || (kind == 3 && (x + 2 * y) % hatch == 0))
+      {
+        std::memset(image.colorAt(x, y), 0, pixelBytes);
+        if (image.depth)
+        {
+          *image.depthAt(x, y) = 1.0f;
+        }
+      }
+    }
+  }
+}
+
+StrategyOptions slicOptions(RangeEncoding encoding, bool clip)
+{
+  StrategyOptions options = checkedOptions(encoding == RangeEncoding::ActivePixels);
+  options.trimSpanEnds = encoding == RangeEncoding::TrimmedEnds;
+  options.clipToDrawnRegion = clip;
+  return options;
+}
+
+int64_t schedulePixels(const Schedule& schedule)
+{
+  int64_t pixels = 0;
+  for (const Span& span : schedule.spans)
+  {
+    pixels += span.length();
+  }
+  return pixels;
+}
+} // namespace
+
+// Footprints clipped to what each rank drew, on random decompositions, cameras (the eye inside a
+// block, on a corner, orthographic), sizes and margins, with random background on every rank: the
+// image is the unclipped one bit for bit, and the reference's within rounding where the ray caster
+// drew nothing outside the footprints (a ray grazing a face in the eye's plane can).
+TEST(Strategies, FootprintsClippedToTheDrawnRegionGiveTheSameImageOnRandomCases)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  RandomCaseGenerator generator(20261221);
+  std::mt19937_64 clearing(977 + uint64_t(comm.rank()));
+  auto reference = createStrategy("reference", comm);
+  int tighter = 0;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    RandomCase c = generator.next(160 * 160);
+    Box domain;
+    domain.min = { -1.0, -1.0, -1.0 };
+    domain.max = { 1.0, 1.0, 1.0 };
+    c.boxes = generator.randomDecomposition(domain, comm.size());
+    generator.redrawCamera(c);
+    const CompositeMode mode = trial % 3 == 2 ? CompositeMode::ZBuffer : CompositeMode::Over;
+    const PixelFormat format = trial % 2 ? PixelFormat::RGBA32F : PixelFormat::RGBA8;
+    const int host = trial % comm.size();
+    FrameDescription frame;
+    frame.width = c.width;
+    frame.height = c.height;
+    frame.viewProjection = c.viewProjection;
+    frame.bounds = c.boxes;
+    frame.mode = mode;
+    frame.hostRank = host;
+    frame.marginPixels = c.margin;
+    const bool depth = mode == CompositeMode::ZBuffer;
+    Image local(format, c.width, c.height, depth);
+    renderBlock(c.boxes[size_t(comm.rank())], comm.rank(), c.viewProjection, mode, local);
+    clearRandomly(local.view(), clearing);
+    Image expected(format, c.width, c.height, depth), unclipped = expected, clipped = expected;
+    const std::string where = std::to_string(c.width) + "x" + std::to_string(c.height) + " " + c.camera + ", margin " +
+      std::to_string(c.margin) + ", " + toString(mode) + " " + toString(format) + ", trial " + std::to_string(trial);
+    const std::string referenceError = frameErrorOf(*reference, frame, local.view(), expected.view());
+    for (const RangeEncoding encoding : { RangeEncoding::Dense, RangeEncoding::TrimmedEnds, RangeEncoding::ActivePixels })
+    {
+      SLICStrategy plain(comm, slicOptions(encoding, false)), clipping(comm, slicOptions(encoding, true));
+      ASSERT_EQ(frameErrorOf(plain, frame, local.view(), unclipped.view()).empty(), referenceError.empty()) << where;
+      ASSERT_EQ(frameErrorOf(clipping, frame, local.view(), clipped.view()).empty(), referenceError.empty()) << where;
+      if (!referenceError.empty() || comm.rank() != host)
+      {
+        continue;
+      }
+      EXPECT_TRUE(sameColor(clipped.view(), unclipped.view())) << where;
+      EXPECT_TRUE(!depth || sameDepth(clipped.view(), unclipped.view())) << where;
+      // The footprint check sees the same pixels outside either footprint; where it sees none, the
+      // reference's image (where it sees some, the VTK layer composites with the reference).
+      const uint64_t outside = plain.summary().pixelsOutsideFootprintTotal;
+      EXPECT_EQ(clipping.summary().pixelsOutsideFootprintTotal, outside) << where;
+      if (outside == 0)
+      {
+        EXPECT_LE(maxAbsDifference(clipped.view(), expected.view()), format == PixelFormat::RGBA8 ? 1.0 : 1e-5) << where;
+      }
+      tighter += schedulePixels(clipping.schedule()) < schedulePixels(plain.schedule()) ? 1 : 0;
+    }
+  }
+  // The clipping must have changed schedules, or the test proves nothing.
+  uint64_t schedulesTightened = uint64_t(tighter);
+  comm.allReduceSum(&schedulesTightened, 1);
+  EXPECT_GT(schedulesTightened, 0u);
+}
+

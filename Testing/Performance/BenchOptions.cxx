@@ -50,6 +50,7 @@ const char* usage()
          "                  [--views N] [--frames F] [--format rgba8|rgba32f] [--mode over|zbuffer]\n"
          "                  [--rle [on|off|both]] [--radix-k K] [--policy paper,host-aware]\n"
          "                  [--footprint-check [on|off|both]] [--trim [on|off|both]] [--reuse-schedule]\n"
+         "                  [--clip-drawn [on|off|both]]\n"
          "                  [--compression off,lz4,zstd,auto]\n"
          "                  [--scene boxes|ct|mri] [--data DIR] [--empty-ranks E] [--margin M]\n"
          "                  [--csv PATH] [--frame-csv PATH] [--rank-csv PATH] [--png-dir DIR]\n"
@@ -83,13 +84,14 @@ bool parseOptions(int argc, char** argv, BenchOptions& options, std::string& err
       wantsHelp = true;
       return true;
     }
-    if (flag == "--rle" || flag == "--footprint-check" || flag == "--trim")
+    if (flag == "--rle" || flag == "--footprint-check" || flag == "--trim" || flag == "--clip-drawn")
     {
       // A bare switch turns it on; a value after it says on, off or both.
       const std::string value = i + 1 < argc ? argv[i + 1] : "";
       const bool hasValue = value == "on" || value == "off" || value == "both";
       std::vector<bool>& switches = flag == "--rle" ? options.activePixels
         : flag == "--trim"                          ? options.trimSpanEnds
+        : flag == "--clip-drawn"                    ? options.clipToDrawnRegion
                                                     : options.footprintChecks;
       switches = value == "off" ? std::vector<bool>{ false }
         : value == "both"       ? std::vector<bool>{ false, true }

@@ -16,6 +16,7 @@ struct BenchOptions
   std::vector<std::string> policies{ "host-aware" }; // slic's assignment: host-aware, paper
   std::vector<bool> footprintChecks{ false };   // slic: --footprint-check on, off or both
   std::vector<bool> trimSpanEnds{ false };      // slic's dense spans: --trim on, off or both
+  std::vector<bool> clipToDrawnRegion{ false }; // slic: --clip-drawn on, off or both
   std::vector<Compression> compressions{ Compression::Off }; // --compression off,lz4,zstd,auto
   // slic: keep the schedule from frame to frame of a view (--reuse-schedule). Off by default, so
   // that a view's repeated frames time what a moving camera costs.

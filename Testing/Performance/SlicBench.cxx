@@ -124,7 +124,7 @@ const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,vie
                         "bytes_sent_max_rank,bytes_into_host,messages_total,messages_max_rank,spans_total,"
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
                         "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check,"
-                        "compression,payload_bytes_sent_total,codec_s_max_rank,codec,trim\n";
+                        "compression,payload_bytes_sent_total,codec_s_max_rank,codec,trim,clip_drawn\n";
 // --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest.
 const char* FrameCsvHeader = "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum\n";
 // --rank-csv: where each rank's time goes (the paper's Figure 13).
@@ -158,7 +158,7 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
   const std::string messagesReceived = iceT ? "" : std::to_string(m.messagesReceivedMaxRank);
   const std::string blended = iceT ? "" : std::to_string(s.blendedPixelsMaxRank);
   std::fprintf(out,
-    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e,%s,%d\n",
+    "%s,%d,%s,%s,%d,%d,%d,%s,%d,%.6e,%.6e,%llu,%llu,%s,%s,%s,%llu,%llu,%llu,%.6g,%s,%s,%s,%016llx,%d,%s,%llu,%.6e,%s,%d,%d\n",
     config.name.c_str(), config.options.activePixels ? 1 : 0, toString(frame.mode), policy, ranks, frame.width,
     frame.height, toString(format), view, m.seconds, m.scheduleSeconds, (unsigned long long)s.bytesSentTotal,
     (unsigned long long)s.bytesSentMaxRank, intoHost.c_str(), messagesTotal.c_str(), messagesMaxRank.c_str(),
@@ -166,7 +166,7 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
     (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0, nameOf(config.options.compression),
     (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank, nameOf(m.codec),
-    spanEncoding(config.options) == RangeEncoding::TrimmedEnds ? 1 : 0);
+    spanEncoding(config.options) == RangeEncoding::TrimmedEnds ? 1 : 0, config.options.clipToDrawnRegion ? 1 : 0);
 }
 
 struct Totals
@@ -224,7 +224,8 @@ std::vector<std::pair<A, B>> pairsOf(const std::vector<A>& as, const std::vector
 }
 
 // Each algorithm with each encoding and compression asked for; slic also with each assignment
-// policy and, dense, with its spans' ends trimmed or not. The reference has no options.
+// policy, with its footprints clipped to the drawn regions or not and, dense, with its spans' ends
+// trimmed or not. The reference has no options.
 std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
 {
   std::vector<testing::StrategyConfig> configs;
@@ -238,23 +239,28 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
     const bool slic = name == "slic";
     const std::vector<std::string> policies = slic ? options.policies : std::vector<std::string>{ "paper" };
     const std::vector<bool> checks = slic ? options.footprintChecks : std::vector<bool>{ false };
+    const std::vector<bool> clips = slic ? options.clipToDrawnRegion : std::vector<bool>{ false };
     for (const bool activePixels : options.activePixels)
     {
       const std::vector<bool> trims = slic && !activePixels ? options.trimSpanEnds : std::vector<bool>{ false };
       for (const auto& [policy, trim] : pairsOf(policies, trims))
       {
-        for (const auto& [check, compression] : pairsOf(checks, options.compressions))
+        for (const auto& [check, clip] : pairsOf(checks, clips))
         {
-          StrategyOptions strategyOptions;
-          strategyOptions.trimSpanEnds = trim;
-          strategyOptions.compression = compression;
-          strategyOptions.activePixels = activePixels;
-          strategyOptions.radixK = options.radixK;
-          strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
-          strategyOptions.checkFootprints = check; // with the agreement check, as the VTK layer ties them
-          strategyOptions.checkAgreement = check;
-          strategyOptions.reuseSchedule = options.reuseSchedule;
-          configs.push_back({ name, strategyOptions });
+          for (const Compression compression : options.compressions)
+          {
+            StrategyOptions strategyOptions;
+            strategyOptions.trimSpanEnds = trim;
+            strategyOptions.clipToDrawnRegion = clip;
+            strategyOptions.compression = compression;
+            strategyOptions.activePixels = activePixels;
+            strategyOptions.radixK = options.radixK;
+            strategyOptions.assignment = policy == "host-aware" ? AssignmentRule::HostAware : AssignmentRule::Paper;
+            strategyOptions.checkFootprints = check; // with the agreement check, as the VTK layer ties them
+            strategyOptions.checkAgreement = check;
+            strategyOptions.reuseSchedule = options.reuseSchedule;
+            configs.push_back({ name, strategyOptions });
+          }
         }
       }
     }

@@ -71,11 +71,11 @@ CASES = [
          lambda rank, ranks: rank == ranks - 1, 0, "a rank could not allocate the RGBA copy of its RGB pBuf"),
     # After the agreement, on one rank alone: its peers are already exchanging, so it must finish
     # the exchange without the buffers it could not have (Design.md, "A rank that fails part-way").
-    Case("the last rank but the host, SLIC's message buffers", slic.vtkSLICCompositer, (1000, 1000), rgba_float,
+    # Its disc's rectangle, to which SLIC clips its footprint, is about 28% of the image: at
+    # 2000x2000 its pieces alone take over 10 MB, beyond the HEADROOM the limit leaves.
+    Case("the last rank but the host, SLIC's message buffers", slic.vtkSLICCompositer, (2000, 2000), rgba_float,
          lambda rank, ranks: ranks > 1 and rank == ranks - 1, 0,
-         "a rank failed during the exchange (out of memory or an internal error) (first on rank",
-         # Room for one peer's message (20 bytes a pixel over the ranks), not for every buffer SLIC sizes.
-         lambda ranks: 20 // ranks),
+         "a rank failed during the exchange (out of memory or an internal error) (first on rank"),
 ]
 
 

@@ -54,10 +54,12 @@ MOVES = ["Azimuth", "Elevation", "Roll", "Pitch", "Yaw", "Dolly", "Zoom"]
 # beyond 16 levels (mean 0.18) at 512x512 from afar; random cameras come closer and images are
 # smaller, so seams are a larger share: measured over 432 cases (8 seeds x 27, 3 and 4 ranks), at
 # most 0.19% beyond 16 (a 157x267 image, the headrest along a seam) and a mean of at most 1.03 (a
-# view from inside the bounds, every pixel covered). Allowed: 0.1% beyond 16 plus 0.2% for the
-# seams, and a mean of 1.5. A lost footprint or a wrong order costs far more, and the direct-send
-# comparison below catches what the seams could hide.
-LIMITS = {"mean": 1.5, "beyond": 0.001 + 0.002}
+# view from inside the bounds, every pixel covered). A parallel view along a seam through the
+# headrest later gave 0.334% (seed 1792048120, case 13, 4 ranks), every compositer alike: the seam
+# seen edge-on is a bright line. Allowed: 0.1% beyond 16 plus 0.5% for the seams, and a mean of
+# 1.5. A lost footprint or a wrong order costs far more, and the direct-send comparison below,
+# which must match exactly, catches what the seams could hide.
+LIMITS = {"mean": 1.5, "beyond": 0.001 + 0.005}
 # Against direct send's image: SLIC's must be identical; binary swap and radix-k round RGBA8 in a
 # tree (measured: at most 2 levels).
 TREE_LEVELS = 4

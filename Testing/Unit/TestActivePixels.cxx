@@ -2,7 +2,10 @@
 // and rejection of every malformed or truncated encoding without reading outside it; trimmed ends
 // against a brute-force search for the first and last data pixel.
 #include "blend/Accumulate.h"
+#include "RandomCases.h"
+#include "geometry/Projection.h"
 #include "image/ActivePixels.h"
+#include "image/DrawnRegion.h"
 #include "image/RangeCodec.h"
 #include "strategy/PartitionExchange.h"
 #include "strategy/RadixKStrategy.h"
@@ -151,6 +154,93 @@ TEST(TrimmedEnds, KeepExactlyWhatLiesBetweenTheFirstAndLastDataPixel)
         ASSERT_EQ(skipActivePixels(copy.get(), copy.get() + cut, size_t(width), layout), nullptr) << "cut " << cut;
       }
     }
+  }
+}
+
+// The background scans from either end, fast path and readable loop, against a pixel-by-pixel count.
+TEST(Background, LeadingAndTrailingCountsMatchPixelByPixel)
+{
+  std::mt19937 random(29);
+  for (const PixelLayout& layout : Layouts)
+  {
+    for (int trial = 0; trial < 400; ++trial)
+    {
+      const int width = 1 + int(random() % 70);
+      Image image = randomRuns(layout, width, random);
+      if (trial % 7 == 0)
+      {
+        image.clear();
+      }
+      const ConstImageView view = image.view();
+      size_t lead = 0, trail = 0;
+      while (lead < size_t(width) && isBackgroundPixel(view, layout, int(lead)))
+      {
+        ++lead;
+      }
+      while (trail < size_t(width) && isBackgroundPixel(view, layout, width - 1 - int(trail)))
+      {
+        ++trail;
+      }
+      const float* depth = layout.hasDepth() ? view.depth : nullptr;
+      ASSERT_EQ(leadingBackground(view.color, depth, size_t(width), layout), lead) << "width " << width;
+      ASSERT_EQ(trailingBackground(view.color, depth, size_t(width), layout), trail) << "width " << width;
+    }
+  }
+}
+
+// The drawn region against every pixel of the scanned footprint: random hulls, margins, sizes and
+// images, in every layout (z-buffer data includes colourless pixels nearer than far).
+TEST(DrawnRegion, IsTheRectangleAroundEveryDataPixelOfTheFootprint)
+{
+  slic::testing::RandomCaseGenerator generator(404);
+  std::mt19937 random(31);
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const PixelLayout& layout = Layouts[trial % 4];
+    const slic::testing::RandomCase c = generator.next(90 * 90);
+    Footprint scanned;
+    scanned.rasterize(projectBox(c.boxes[0], c.viewProjection, c.width, c.height), c.width, c.height, c.margin,
+      { 0, c.height });
+    Image image(layout.format, c.width, c.height, layout.hasDepth());
+    image.clear();
+    const ImageView view = image.view();
+    const int data = int(random() % 4); // none, sparse, dense or everywhere
+    for (int64_t pixel = 0; pixel < int64_t(c.width) * c.height; ++pixel)
+    {
+      if (data == 0 || (data == 1 && random() % 50 != 0) || (data == 2 && random() % 3 == 0))
+      {
+        continue;
+      }
+      if (layout.hasDepth() && random() % 4 == 0)
+      {
+        view.depth[pixel] = 0.5f; // no colour, but nearer than far
+        continue;
+      }
+      view.color[size_t(pixel) * layout.colorBytes() + random() % layout.colorBytes()] = uint8_t(1 + random() % 9);
+    }
+    PixelRect expected{ c.width, c.height, 0, 0 };
+    for (int y = scanned.rows().begin; y < scanned.rows().end; ++y)
+    {
+      for (int x = scanned.row(y).x0; x < scanned.row(y).x1; ++x)
+      {
+        const uint8_t* pixel = view.colorAt(x, y);
+        const bool clear = std::all_of(pixel, pixel + layout.colorBytes(), [](uint8_t byte) { return byte == 0; });
+        if (!clear || (layout.hasDepth() && *view.depthAt(x, y) != 1.0f))
+        {
+          expected = { std::min(expected.x0, x), std::min(expected.y0, y), std::max(expected.x1, x + 1),
+            std::max(expected.y1, y + 1) };
+        }
+      }
+    }
+    const PixelRect found = drawnRegion(view, layout, scanned);
+    if (expected.isEmpty())
+    {
+      ASSERT_TRUE(found.isEmpty()) << "trial " << trial;
+      continue;
+    }
+    ASSERT_TRUE(found == expected) << "trial " << trial << ": " << found.x0 << "," << found.y0 << " to " << found.x1
+                                   << "," << found.y1 << " where " << expected.x0 << "," << expected.y0 << " to "
+                                   << expected.x1 << "," << expected.y1;
   }
 }
 

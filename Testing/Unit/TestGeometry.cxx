@@ -169,6 +169,47 @@ TEST(Projection, OrthographicFaceOnViewCoversExactlyThePixelsItsEdgesEnclose)
   EXPECT_EQ(footprint.row(14).x1, 34);
 }
 
+// Clipping a footprint to a rectangle keeps exactly the pixels in both, on random hulls and rectangles.
+TEST(Footprint, ClippedToARectangleKeepsThePixelsInBoth)
+{
+  slic::testing::RandomCaseGenerator generator(1221);
+  std::mt19937 random(8);
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const slic::testing::RandomCase c = generator.next(120 * 120);
+    const Box& box = c.boxes[size_t(trial) % c.boxes.size()];
+    Footprint whole, clipped;
+    whole.rasterize(projectBox(box, c.viewProjection, c.width, c.height), c.width, c.height, c.margin, { 0, c.height });
+    clipped = whole;
+    const auto coordinate = [&](int size) { return int(random() % unsigned(size + 3)) - 1; };
+    PixelRect rect{ coordinate(c.width), coordinate(c.height), coordinate(c.width), coordinate(c.height) };
+    if (trial % 4 == 0)
+    {
+      rect = { 0, 0, c.width, c.height };
+    }
+    clipped.clipTo(rect);
+    int64_t kept = 0;
+    for (int y = 0; y < c.height; ++y)
+    {
+      for (int x = 0; x < c.width; ++x)
+      {
+        const RowInterval in = whole.row(y), out = clipped.row(y);
+        const bool inWhole = x >= in.x0 && x < in.x1;
+        const bool inRect = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;
+        ASSERT_EQ(x >= out.x0 && x < out.x1, inWhole && inRect) << "trial " << trial << " at " << x << ", " << y;
+        kept += inWhole && inRect;
+      }
+    }
+    ASSERT_EQ(clipped.pixelCount(), kept);
+    // rows() stays tight: its first and last rows hold pixels.
+    if (!clipped.isEmpty())
+    {
+      ASSERT_FALSE(clipped.row(clipped.rows().begin).isEmpty());
+      ASSERT_FALSE(clipped.row(clipped.rows().end - 1).isEmpty());
+    }
+  }
+}
+
 TEST(Viewpoint, RecoversThePerspectiveEye)
 {
   const Eigen::Vector3d eye(3.0, -2.0, 7.5);

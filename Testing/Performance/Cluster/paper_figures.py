@@ -27,7 +27,7 @@ SLIC's default here is the library's dense spans with the compositers' host-awar
 compression auto (slic+auto); the compositers and the SLIC views also trim the spans' background
 ends, which under auto on the emulated link changed the frame by 3% (Benchmarks.md, "Trimmed span
 ends"), and the paper's figures are of untrimmed dense SLIC. Labels are slic-bench's: the
-algorithm, then +rle or +trim, then the codec.
+algorithm, then +rle or +trim, then +clip, then the codec.
 """
 import collections
 import csv
@@ -79,7 +79,8 @@ SLIC_DEFAULT = "slic+auto"
 def label(row):
     codec = row.get("compression", "off")
     encoding = "+rle" if row["rle"] == "1" else "+trim" if row.get("trim") == "1" else ""
-    return row["algorithm"] + encoding + ("" if codec in ("off", "") else "+" + codec)
+    clip = "+clip" if row.get("clip_drawn") == "1" else ""
+    return row["algorithm"] + encoding + clip + ("" if codec in ("off", "") else "+" + codec)
 
 
 def ours(name):
