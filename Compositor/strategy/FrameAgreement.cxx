@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -154,8 +155,7 @@ void measureDrawnRegion(const FrameDescription& frame, const ConstImageView& loc
   {
     return;
   }
-  scanned.rasterize(projectBox(frame.bounds[own], frame.viewProjection, frame.width, frame.height), frame.width,
-    frame.height, frame.marginPixels + 1, { 0, frame.height });
+  drawnRegionScan(frame.bounds[own], frame.viewProjection, frame.width, frame.height, frame.marginPixels, scanned);
   const PixelRect region = drawnRegion(local, { local.format, frame.mode }, scanned);
   const int32_t corners[4] = { region.x0, region.y0, region.x1, region.y1 };
   std::memcpy(record.drawn, corners, sizeof(corners));
@@ -300,6 +300,26 @@ double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const
     }
   }
   return deviation;
+}
+
+void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width, int height, int margin,
+  Footprint& scanned)
+{
+  std::vector<Point2> corners;
+  for (const Point2& vertex : projectBox(box, ownCamera, width, height))
+  {
+    // The tolerance, and the rounding cameraDeviation forgives in huge off-screen coordinates.
+    const double grown = 2.0 * (CameraTolerancePixels + 1e-9 * vertex.cwiseAbs().maxCoeff());
+    for (const double dx : { -grown, grown })
+    {
+      for (const double dy : { -grown, grown })
+      {
+        corners.push_back(vertex + Point2(dx, dy));
+      }
+    }
+  }
+  // A margin past the image's size dilates to the whole image already; capped, it cannot overflow.
+  scanned.rasterize(convexHull(corners), width, height, std::min(margin, width + height), { 0, height });
 }
 
 void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,

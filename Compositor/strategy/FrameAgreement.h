@@ -60,10 +60,17 @@ struct StrategySupport
   bool measuresDrawnRegion = false; // whether the agreement gathers every rank's drawn region
 };
 
-// Collective. With support.measuresDrawnRegion each rank finds its drawn region within its own
-// footprint under its own camera, dilated by one pixel more than the margin: the host's camera
-// is within CameraTolerancePixels of it, so no pixel of the host-camera footprint is missed.
-// A bad frame does not throw: prepared.verdict says what is wrong, the same on every
+// Where a rank looks for its drawn region (image/DrawnRegion.h): the footprint, under its own
+// camera and with the frame's margin, of its box's hull grown by twice CameraTolerancePixels. A
+// host camera that passes the camera check puts every corner of the box within the tolerance of
+// where this one does, so its hull lies inside the grown one and its footprint inside this
+// region, even where a sliver of a hull covers no pixel centre under one camera. (Where the two
+// near planes differ the hulls differ more, but a rank draws only beyond its own near plane.)
+void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width, int height, int margin,
+  Footprint& scanned);
+
+// Collective. With support.measuresDrawnRegion each rank finds its drawn region within its
+// drawnRegionScan. A bad frame does not throw: prepared.verdict says what is wrong, the same on every
 // rank. callerProblems are this rank's own (the VTK layer's), agreed in the same collective.
 void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
   const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared);

@@ -3,11 +3,14 @@
 // exactly as the host's camera says. A camera that is really another view is an error on every
 // rank, found without a collective of its own.
 #include "MPICase.h"
+#include "RandomCases.h"
+#include "geometry/Projection.h"
 #include "schedule/FrameScheduler.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace slic;
 using namespace slic::testing;
@@ -156,6 +159,71 @@ TEST(CameraAgreement, DeviationIsMeasuredInPixelsOnTheVisibleCorners)
   EXPECT_EQ(cameraDeviation(camera, behind, bounds, 200, 100), HUGE_VAL);
   // Empty boxes have no corners.
   EXPECT_EQ(cameraDeviation(camera, behind, { Box{} }, 200, 100), 0.0);
+}
+
+namespace
+{
+// Whether every pixel of the host camera's footprint of box lies in the region a rank with camera
+// own scans for its drawn region.
+bool scanHoldsTheHostFootprint(const Box& box, const Eigen::Matrix4d& host, const Eigen::Matrix4d& own, int width,
+  int height, int margin, std::string& missed)
+{
+  Footprint hostFootprint, scanned;
+  hostFootprint.rasterize(projectBox(box, host, width, height), width, height, margin, { 0, height });
+  drawnRegionScan(box, own, width, height, margin, scanned);
+  for (int32_t y = hostFootprint.rows().begin; y < hostFootprint.rows().end; ++y)
+  {
+    const RowInterval need = hostFootprint.row(y), have = scanned.row(y);
+    if (!need.isEmpty() && (have.isEmpty() || have.x0 > need.x0 || have.x1 < need.x1))
+    {
+      missed = "row " + std::to_string(y) + " [" + std::to_string(need.x0) + ", " + std::to_string(need.x1) +
+        ") against [" + std::to_string(have.x0) + ", " + std::to_string(have.x1) + ")";
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+// The region a rank scans for its drawn region holds the host camera's whole footprint whenever
+// the cameras pass the check: random boxes, cameras and margins, the rank's camera moved by up to
+// the tolerance; and a sliver whose hull covers a pixel centre under the host's camera only.
+TEST(CameraAgreement, TheDrawnRegionScanHoldsTheHostsFootprint)
+{
+  RandomCaseGenerator generator(1712);
+  std::mt19937_64 random(5);
+  int checked = 0;
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    const RandomCase c = generator.next(120 * 120);
+    const Box& box = c.boxes[size_t(trial) % c.boxes.size()];
+    const double shift = CameraTolerancePixels * std::uniform_real_distribution<double>(-0.99, 0.99)(random);
+    Eigen::Matrix4d own = c.viewProjection;
+    own.row(trial % 2) += 2.0 * shift / (trial % 2 ? c.height : c.width) * c.viewProjection.row(3);
+    if (!(cameraDeviation(c.viewProjection, own, { box }, c.width, c.height) <= CameraTolerancePixels))
+    {
+      continue;
+    }
+    std::string missed;
+    ASSERT_TRUE(scanHoldsTheHostFootprint(box, c.viewProjection, own, c.width, c.height, c.margin, missed))
+      << c.camera << ", " << c.width << "x" << c.height << ", margin " << c.margin << ", trial " << trial << ": "
+      << missed;
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  // A sliver 0.002 pixels wide at x = 10.5, seen by a camera 0.005 pixels to its right: no pixel
+  // centre is in its hull there, while the host's covers column 10 (and 25 pixels with a margin of 2).
+  Box sliver;
+  sliver.min = { 0.0499, 0.0499, -0.5 };
+  sliver.max = { 0.0501, 0.0501, 0.5 };
+  Eigen::Matrix4d right = Eigen::Matrix4d::Identity();
+  right(0, 3) = 2.0 * 0.005 / 20;
+  for (const int margin : { 0, 2 })
+  {
+    std::string missed;
+    EXPECT_TRUE(scanHoldsTheHostFootprint(sliver, Eigen::Matrix4d::Identity(), right, 20, 20, margin, missed))
+      << "margin " << margin << ": " << missed;
+  }
 }
 
 // The agreement check's checksum sees a hull that moves by a fraction of a pixel.

@@ -3,6 +3,7 @@
 // transparent images, with background inside the footprints, and with the host on the last rank.
 #include "MPICase.h"
 #include "RandomCases.h"
+#include "geometry/Projection.h"
 #include "strategy/SLICStrategy.h"
 
 #include <gtest/gtest.h>
@@ -261,18 +262,73 @@ int64_t schedulePixels(const Schedule& schedule)
   }
   return pixels;
 }
+
+// This rank's camera: the host's moved by up to 0.9 of the tolerance along one axis, as renderers
+// deliver cameras that agree only to rounding (0.9 of it so that the rounding of the move stays inside).
+Eigen::Matrix4d ownCamera(const Eigen::Matrix4d& host, int width, int height, bool isHost, std::mt19937_64& random)
+{
+  if (isHost)
+  {
+    return host;
+  }
+  const bool alongY = random() % 2;
+  const double pixels = 0.9 * CameraTolerancePixels * std::uniform_real_distribution<double>(-1.0, 1.0)(random);
+  Eigen::Matrix4d moved = host;
+  moved.row(alongY ? 1 : 0) += 2.0 * pixels / (alongY ? height : width) * host.row(3);
+  return moved;
+}
+
+// A renderer that spills past its bounds within the margin: data on random pixels of the host
+// camera's footprint with the margin that the footprint without it leaves out.
+void spillIntoTheMargin(const ImageView& image, const Box& box, const Eigen::Matrix4d& host, int margin,
+  std::mt19937_64& random)
+{
+  if (margin == 0)
+  {
+    return;
+  }
+  const Polygon hull = projectBox(box, host, image.width, image.height);
+  Footprint inner, outer;
+  inner.rasterize(hull, image.width, image.height, 0, { 0, image.height });
+  outer.rasterize(hull, image.width, image.height, margin, { 0, image.height });
+  for (int32_t y = outer.rows().begin; y < outer.rows().end; ++y)
+  {
+    for (int32_t x = outer.row(y).x0; x < outer.row(y).x1; ++x)
+    {
+      const bool inside = x >= inner.row(y).x0 && x < inner.row(y).x1;
+      if (!inside && random() % 3 == 0)
+      {
+        image.colorAt(x, y)[colorBytesPerPixel(image.format) - 1] = 0x3f; // alpha: an RGBA32F exponent byte
+        if (image.depth)
+        {
+          *image.depthAt(x, y) = 0.25f;
+        }
+      }
+    }
+  }
+}
 } // namespace
 
 // Footprints clipped to what each rank drew, on random decompositions, cameras (the eye inside a
-// block, on a corner, orthographic), sizes and margins, with random background on every rank: the
-// image is the unclipped one bit for bit, and the reference's within rounding where the ray caster
-// drew nothing outside the footprints (a ray grazing a face in the eye's plane can).
+// block, on a corner, orthographic), sizes and margins, each rank's camera off the host's by up
+// to the tolerance and its renderer spilling into the margin, with random background on every
+// rank; each strategy keeps its schedule across frames, and each case has a second frame with the
+// same camera and other background. The image is the unclipped one bit for bit, and the
+// reference's within rounding where the ray caster drew nothing outside the footprints (a ray
+// grazing a face in the eye's plane can).
 TEST(Strategies, FootprintsClippedToTheDrawnRegionGiveTheSameImageOnRandomCases)
 {
   Communicator comm(MPI_COMM_WORLD);
   RandomCaseGenerator generator(20261221);
-  std::mt19937_64 clearing(977 + uint64_t(comm.rank()));
+  std::mt19937_64 random(977 + uint64_t(comm.rank()));
   auto reference = createStrategy("reference", comm);
+  const RangeEncoding encodings[] = { RangeEncoding::Dense, RangeEncoding::TrimmedEnds, RangeEncoding::ActivePixels };
+  std::vector<std::unique_ptr<SLICStrategy>> plain, clipping;
+  for (const RangeEncoding encoding : encodings)
+  {
+    plain.push_back(std::make_unique<SLICStrategy>(comm, slicOptions(encoding, false)));
+    clipping.push_back(std::make_unique<SLICStrategy>(comm, slicOptions(encoding, true)));
+  }
   int tighter = 0;
   for (int trial = 0; trial < 40; ++trial)
   {
@@ -288,39 +344,48 @@ TEST(Strategies, FootprintsClippedToTheDrawnRegionGiveTheSameImageOnRandomCases)
     FrameDescription frame;
     frame.width = c.width;
     frame.height = c.height;
-    frame.viewProjection = c.viewProjection;
+    frame.viewProjection = ownCamera(c.viewProjection, c.width, c.height, comm.rank() == host, random);
     frame.bounds = c.boxes;
     frame.mode = mode;
     frame.hostRank = host;
     frame.marginPixels = c.margin;
     const bool depth = mode == CompositeMode::ZBuffer;
-    Image local(format, c.width, c.height, depth);
-    renderBlock(c.boxes[size_t(comm.rank())], comm.rank(), c.viewProjection, mode, local);
-    clearRandomly(local.view(), clearing);
-    Image expected(format, c.width, c.height, depth), unclipped = expected, clipped = expected;
-    const std::string where = std::to_string(c.width) + "x" + std::to_string(c.height) + " " + c.camera + ", margin " +
-      std::to_string(c.margin) + ", " + toString(mode) + " " + toString(format) + ", trial " + std::to_string(trial);
-    const std::string referenceError = frameErrorOf(*reference, frame, local.view(), expected.view());
-    for (const RangeEncoding encoding : { RangeEncoding::Dense, RangeEncoding::TrimmedEnds, RangeEncoding::ActivePixels })
+    const Box& box = c.boxes[size_t(comm.rank())];
+    Image rendered(format, c.width, c.height, depth);
+    renderBlock(box, comm.rank(), frame.viewProjection, mode, rendered);
+    for (int repeat = 0; repeat < 2; ++repeat)
     {
-      SLICStrategy plain(comm, slicOptions(encoding, false)), clipping(comm, slicOptions(encoding, true));
-      ASSERT_EQ(frameErrorOf(plain, frame, local.view(), unclipped.view()).empty(), referenceError.empty()) << where;
-      ASSERT_EQ(frameErrorOf(clipping, frame, local.view(), clipped.view()).empty(), referenceError.empty()) << where;
-      if (!referenceError.empty() || comm.rank() != host)
+      Image local = rendered;
+      clearRandomly(local.view(), random);
+      spillIntoTheMargin(local.view(), box, c.viewProjection, c.margin, random);
+      Image expected(format, c.width, c.height, depth), unclipped = expected, clipped = expected;
+      const std::string where = std::to_string(c.width) + "x" + std::to_string(c.height) + " " + c.camera +
+        ", margin " + std::to_string(c.margin) + ", " + toString(mode) + " " + toString(format) + ", trial " +
+        std::to_string(trial) + ", frame " + std::to_string(repeat);
+      const std::string referenceError = frameErrorOf(*reference, frame, local.view(), expected.view());
+      for (size_t e = 0; e < plain.size(); ++e)
       {
-        continue;
+        ASSERT_EQ(frameErrorOf(*plain[e], frame, local.view(), unclipped.view()).empty(), referenceError.empty())
+          << where;
+        ASSERT_EQ(frameErrorOf(*clipping[e], frame, local.view(), clipped.view()).empty(), referenceError.empty())
+          << where;
+        if (!referenceError.empty() || comm.rank() != host)
+        {
+          continue;
+        }
+        EXPECT_TRUE(sameColor(clipped.view(), unclipped.view())) << where;
+        EXPECT_TRUE(!depth || sameDepth(clipped.view(), unclipped.view())) << where;
+        // The footprint check sees the same pixels outside either footprint; where it sees none, the
+        // reference's image (where it sees some, the VTK layer composites with the reference).
+        const uint64_t outside = plain[e]->summary().pixelsOutsideFootprintTotal;
+        EXPECT_EQ(clipping[e]->summary().pixelsOutsideFootprintTotal, outside) << where;
+        if (outside == 0)
+        {
+          EXPECT_LE(maxAbsDifference(clipped.view(), expected.view()), format == PixelFormat::RGBA8 ? 1.0 : 1e-5)
+            << where;
+        }
+        tighter += schedulePixels(clipping[e]->schedule()) < schedulePixels(plain[e]->schedule()) ? 1 : 0;
       }
-      EXPECT_TRUE(sameColor(clipped.view(), unclipped.view())) << where;
-      EXPECT_TRUE(!depth || sameDepth(clipped.view(), unclipped.view())) << where;
-      // The footprint check sees the same pixels outside either footprint; where it sees none, the
-      // reference's image (where it sees some, the VTK layer composites with the reference).
-      const uint64_t outside = plain.summary().pixelsOutsideFootprintTotal;
-      EXPECT_EQ(clipping.summary().pixelsOutsideFootprintTotal, outside) << where;
-      if (outside == 0)
-      {
-        EXPECT_LE(maxAbsDifference(clipped.view(), expected.view()), format == PixelFormat::RGBA8 ? 1.0 : 1e-5) << where;
-      }
-      tighter += schedulePixels(clipping.schedule()) < schedulePixels(plain.schedule()) ? 1 : 0;
     }
   }
   // The clipping must have changed schedules, or the test proves nothing.
