@@ -59,6 +59,14 @@ bool isClear(const uint8_t* pixel)
   return any == 0;
 }
 
+// Without branches between the four tests, so that a clear stretch costs one branch per four pixels.
+template <size_t PixelBytes>
+bool fourClear(const uint8_t* first)
+{
+  return isClear<PixelBytes>(first) & isClear<PixelBytes>(first + PixelBytes) &
+    isClear<PixelBytes>(first + 2 * PixelBytes) & isClear<PixelBytes>(first + 3 * PixelBytes);
+}
+
 template <size_t PixelBytes>
 size_t leadingClear(const uint8_t* color, size_t count)
 {
@@ -66,8 +74,7 @@ size_t leadingClear(const uint8_t* color, size_t count)
   for (; n + 4 <= count; n += 4)
   {
     const uint8_t* four = color + n * PixelBytes;
-    if (!(isClear<PixelBytes>(four) & isClear<PixelBytes>(four + PixelBytes) &
-          isClear<PixelBytes>(four + 2 * PixelBytes) & isClear<PixelBytes>(four + 3 * PixelBytes)))
+    if (!fourClear<PixelBytes>(four))
     {
       break;
     }
@@ -86,8 +93,7 @@ size_t trailingClear(const uint8_t* color, size_t count)
   for (; n + 4 <= count; n += 4)
   {
     const uint8_t* four = color + (count - n - 4) * PixelBytes;
-    if (!(isClear<PixelBytes>(four) & isClear<PixelBytes>(four + PixelBytes) &
-          isClear<PixelBytes>(four + 2 * PixelBytes) & isClear<PixelBytes>(four + 3 * PixelBytes)))
+    if (!fourClear<PixelBytes>(four))
     {
       break;
     }
