@@ -11,10 +11,14 @@
 namespace slic
 {
 
-// The vertices, in clip space, of the part of the box on the far side of the near plane
-// (z + w >= 0): the corners that are there plus the crossings of the box edges.
-std::vector<Eigen::Vector4d> clipBoxToNearPlane(const Box& box, const Eigen::Matrix4d& viewProjection);
-void clipBoxToNearPlane(const Box& box, const Eigen::Matrix4d& viewProjection, std::vector<Eigen::Vector4d>& vertices);
+// The matrix's near plane (z + w >= 0 in its clip space) as a world-space plane: a point p lies
+// beyond it where nearPlane.dot(p.homogeneous()) >= 0.
+Eigen::Vector4d nearPlaneOf(const Eigen::Matrix4d& viewProjection);
+
+// The vertices, in viewProjection's clip space, of the part of the box beyond the world-space
+// plane: the corners there plus the crossings of the box edges.
+void clipBox(const Box& box, const Eigen::Vector4d& plane, const Eigen::Matrix4d& viewProjection,
+  std::vector<Eigen::Vector4d>& vertices);
 
 // The convex hull in pixel coordinates of the visible part of the box; empty if none is visible.
 // Requires w > 0 at every clipped vertex (the frame's agreement checks it).
@@ -28,5 +32,9 @@ struct ProjectionScratch
 };
 void projectBox(const Box& box, const Eigen::Matrix4d& viewProjection, int width, int height,
   ProjectionScratch& scratch, Polygon& hull);
+// The same with the box clipped at nearPlane rather than the matrix's own: the near plane of the
+// camera the box was rendered with, which may be another than the one projecting it.
+void projectBox(const Box& box, const Eigen::Matrix4d& viewProjection, const Eigen::Vector4d& nearPlane, int width,
+  int height, ProjectionScratch& scratch, Polygon& hull);
 
 } // namespace slic

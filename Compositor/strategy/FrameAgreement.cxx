@@ -45,19 +45,12 @@ bool bufferHolds(const ImageView& image, int64_t pixels, PixelFormat format, boo
     (!depth || (image.depth && image.depthCount >= size_t(pixels)));
 }
 
-bool nearPlaneInFront(const std::vector<Box>& bounds, const Eigen::Matrix4d& viewProjection)
+// Whether every vertex of the box beyond nearPlane lies in front of the matrix's eye (w > 0).
+bool inFrontOfTheEye(const Box& box, const Eigen::Vector4d& nearPlane, const Eigen::Matrix4d& viewProjection,
+  std::vector<Eigen::Vector4d>& scratch)
 {
-  for (const Box& box : bounds)
-  {
-    for (const Eigen::Vector4d& vertex : clipBoxToNearPlane(box, viewProjection))
-    {
-      if (!(vertex.w() > 0.0))
-      {
-        return false;
-      }
-    }
-  }
-  return true;
+  clipBox(box, nearPlane, viewProjection, scratch);
+  return std::all_of(scratch.begin(), scratch.end(), [](const Eigen::Vector4d& vertex) { return vertex.w() > 0.0; });
 }
 
 void checkImages(const FrameDescription& frame, const ConstImageView& local, const ImageView& result,
@@ -150,8 +143,9 @@ void measureDrawnRegion(const FrameDescription& frame, const ConstImageView& loc
   Footprint& scanned, AgreementRecord& record)
 {
   const size_t own = frame.boundsScope == FrameDescription::BoundsScope::EveryRank ? size_t(rank) : 0;
+  std::vector<Eigen::Vector4d> clipped;
   if (!problems.isEmpty() || own >= frame.bounds.size() || !frame.bounds[own].isFinite() ||
-    !nearPlaneInFront({ frame.bounds[own] }, frame.viewProjection))
+    !inFrontOfTheEye(frame.bounds[own], nearPlaneOf(frame.viewProjection), frame.viewProjection, clipped))
   {
     return;
   }
@@ -222,9 +216,18 @@ void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
   {
     return; // the host reported its matrix; nothing can be projected
   }
-  if (!nearPlaneInFront(agreed.bounds, agreed.viewProjection))
+  // Each box as its owner rendered it, beyond its own near plane, must lie in front of the eye. Where
+  // it does under the owner's own camera, the two cameras are different views.
+  std::vector<Eigen::Vector4d> clipped;
+  for (int rank = 0; rank < ranks; ++rank)
   {
-    verdict.add(Problem::NearPlaneBehindEye, host);
+    const Box& box = agreed.bounds[rank];
+    const Eigen::Vector4d& nearPlane = prepared.clipping.nearPlanes[rank];
+    if (!inFrontOfTheEye(box, nearPlane, agreed.viewProjection, clipped))
+    {
+      const bool ownCameraSeesIt = rank != host && inFrontOfTheEye(box, nearPlane, matrixOf(records[rank]), clipped);
+      verdict.add(ownCameraSeesIt ? Problem::CameraDisagreement : Problem::NearPlaneBehindEye, rank);
+    }
   }
   if (frame.mode == CompositeMode::Over &&
     !visibilityOrder(agreed.bounds, viewpointOf(agreed.viewProjection), prepared.visibilityOrder))
@@ -240,59 +243,42 @@ void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
   }
 }
 
-// The visible part of the box beyond the matrix's near plane, as world points: the corners there
-// and the crossings of the edges.
-void visiblePoints(const Box& box, const Eigen::Matrix4d& matrix, std::vector<Eigen::Vector3d>& points)
+// The corners of the part of each box beyond either matrix's near plane, and the crossings of its
+// edges with it, as world points (clipBox through the identity): a rank's renderer clips at its
+// own near plane, the footprints at each owner's, so what lies beyond either must agree.
+void visiblePoints(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
+  std::vector<Eigen::Vector4d>& points)
 {
-  double side[8];
-  for (int i = 0; i < 8; ++i)
+  std::vector<Eigen::Vector4d> clipped;
+  for (const Box& box : bounds)
   {
-    const Eigen::Vector4d clip = matrix * box.corner(i).homogeneous();
-    side[i] = clip.z() + clip.w();
-    if (side[i] >= 0.0)
+    for (const Eigen::Matrix4d* matrix : { &a, &b })
     {
-      points.push_back(box.corner(i));
-    }
-  }
-  for (int i = 0; i < 8; ++i)
-  {
-    for (int axis = 1; axis < 8; axis <<= 1)
-    {
-      const int j = i | axis;
-      if (j != i && (side[i] >= 0.0) != (side[j] >= 0.0))
-      {
-        const double t = side[i] / (side[i] - side[j]);
-        points.push_back(box.corner(i) + t * (box.corner(j) - box.corner(i)));
-      }
+      clipBox(box, nearPlaneOf(*matrix), Eigen::Matrix4d::Identity(), clipped);
+      points.insert(points.end(), clipped.begin(), clipped.end());
     }
   }
 }
-} // namespace
 
-double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
-  int width, int height)
+// The largest difference, less 1e-9 of the values' size (rounding in huge coordinates), between
+// what the two matrices make of each visible point; infinite where one puts a point behind the eye.
+template <typename Measure>
+double largestDifference(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
+  Measure measure)
 {
-  std::vector<Eigen::Vector3d> points;
-  for (const Box& box : bounds)
-  {
-    if (!box.isEmpty())
-    {
-      visiblePoints(box, a, points);
-    }
-  }
-  const Eigen::Array2d pixels(0.5 * width, 0.5 * height);
+  std::vector<Eigen::Vector4d> points;
+  visiblePoints(a, b, bounds, points);
   double deviation = 0.0;
-  for (const Eigen::Vector3d& point : points)
+  for (const Eigen::Vector4d& point : points)
   {
-    const Eigen::Vector4d pa = a * point.homogeneous();
-    const Eigen::Vector4d pb = b * point.homogeneous();
+    const Eigen::Vector4d pa = a * point;
+    const Eigen::Vector4d pb = b * point;
     if (!(pa.w() > 0.0) || !(pb.w() > 0.0))
     {
       return std::numeric_limits<double>::infinity();
     }
-    const Eigen::Array2d xa = pa.head<2>().array() / pa.w() * pixels;
-    const Eigen::Array2d xb = pb.head<2>().array() / pb.w() * pixels;
-    const Eigen::Array2d excess = (xa - xb).abs() - 1e-9 * xa.abs().max(xb.abs());
+    const auto xa = measure(pa), xb = measure(pb); // fixed-size arrays
+    const auto excess = ((xa - xb).abs() - 1e-9 * xa.abs().max(xb.abs())).eval();
     deviation = std::max(deviation, excess.maxCoeff());
     if (!(deviation == deviation))
     {
@@ -300,6 +286,22 @@ double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const
     }
   }
   return deviation;
+}
+} // namespace
+
+double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
+  int width, int height)
+{
+  const Eigen::Array2d pixels(0.5 * width, 0.5 * height);
+  return largestDifference(a, b, bounds,
+    [&](const Eigen::Vector4d& clip) -> Eigen::Array2d { return clip.head<2>().array() / clip.w() * pixels; });
+}
+
+double depthDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds)
+{
+  using Depth = Eigen::Array<double, 1, 1>;
+  return largestDifference(
+    a, b, bounds, [](const Eigen::Vector4d& clip) { return Depth(0.5 * clip.z() / clip.w() + 0.5); });
 }
 
 void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width, int height, int margin,
@@ -337,10 +339,16 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
     measureDrawnRegion(frame, local, rank, problems, prepared.scanned, mine);
   }
   communicator.allGather(&mine, sizeof(mine), prepared.records.data());
-  prepared.drawn.clear();
-  for (size_t r = 0; support.measuresDrawnRegion && r < prepared.records.size(); ++r)
+  FootprintClipping& clipping = prepared.clipping;
+  clipping.nearPlanes.clear();
+  clipping.drawn.clear();
+  for (const AgreementRecord& record : prepared.records)
   {
-    prepared.drawn.push_back(drawnRegionOf(prepared.records[r], frame));
+    clipping.nearPlanes.push_back(nearPlaneOf(matrixOf(record)));
+    if (support.measuresDrawnRegion)
+    {
+      clipping.drawn.push_back(drawnRegionOf(record, frame));
+    }
   }
 
   prepared.description = frame;
@@ -354,11 +362,18 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
     return;
   }
   const FrameDescription& agreed = prepared.description;
-  if (std::memcmp(mine.viewProjection, prepared.records[frame.hostRank].viewProjection, sizeof(mine.viewProjection)) &&
-    !(cameraDeviation(agreed.viewProjection, frame.viewProjection, agreed.bounds, frame.width, frame.height) <=
-      CameraTolerancePixels))
+  if (std::memcmp(mine.viewProjection, prepared.records[frame.hostRank].viewProjection, sizeof(mine.viewProjection)))
   {
-    prepared.deferred.report(Problem::CameraDisagreement);
+    if (!(cameraDeviation(agreed.viewProjection, frame.viewProjection, agreed.bounds, frame.width, frame.height) <=
+          CameraTolerancePixels))
+    {
+      prepared.deferred.report(Problem::CameraDisagreement);
+    }
+    if (frame.mode == CompositeMode::ZBuffer &&
+      !(depthDeviation(agreed.viewProjection, frame.viewProjection, agreed.bounds) <= DepthTolerance))
+    {
+      prepared.deferred.report(Problem::DepthRangeDisagreement);
+    }
   }
   prepared.orderPosition.assign(prepared.visibilityOrder.size(), 0);
   for (size_t position = 0; position < prepared.visibilityOrder.size(); ++position)

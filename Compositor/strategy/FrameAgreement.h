@@ -11,6 +11,7 @@
 // it reports that with its statistics after the exchange, so the check costs no collective.
 #include "geometry/Footprint.h"
 #include "image/SpanPacking.h"
+#include "schedule/FrameScheduler.h"
 #include "strategy/Frame.h"
 #include "strategy/Verdict.h"
 #include "transport/Communicator.h"
@@ -21,6 +22,11 @@ namespace slic
 {
 
 constexpr double CameraTolerancePixels = 0.01;
+// In z-buffer mode depths are compared across ranks, so each rank's camera must map depth as the
+// host's does, to within this in [0, 1] depth units. A clipping range reset to a rank's own block
+// moved the blocks' depths by 0.24 to 0.81 in the tests; cameras off by ulps, by nothing past the
+// 1e-9 forgiven, so the bound has room for rounding in scenes far from the origin.
+constexpr double DepthTolerance = 1e-5;
 
 // What one rank contributes to the agreement, as bytes.
 struct AgreementRecord
@@ -44,9 +50,11 @@ struct PreparedFrame
   Verdict verdict;                  // the same on every rank; clean when the frame can be composited
   ProblemSet deferred;              // this rank's problems that travel with its statistics
   std::vector<AgreementRecord> records; // every rank's, in rank order
-  // Every rank's drawn region (image/DrawnRegion.h) where the strategy asked for it, the whole
-  // image for a rank that did not measure one; empty when the strategy did not ask.
-  std::vector<PixelRect> drawn;
+  // clipping.nearPlanes: every rank's own camera's near plane, beyond which alone its renderer
+  // drew (ranks may reset their clipping ranges to their own blocks). clipping.drawn: every rank's
+  // drawn region (image/DrawnRegion.h) where the strategy asked for it, the whole image for a rank
+  // that did not measure one; empty when the strategy did not ask.
+  FootprintClipping clipping;
   double agreementSeconds = 0.0;
   Footprint scanned; // scratch, reused: where this rank looks for its drawn region
 };
@@ -64,8 +72,8 @@ struct StrategySupport
 // camera and with the frame's margin, of its box's hull grown by twice CameraTolerancePixels. A
 // host camera that passes the camera check puts every corner of the box within the tolerance of
 // where this one does, so its hull lies inside the grown one and its footprint inside this
-// region, even where a sliver of a hull covers no pixel centre under one camera. (Where the two
-// near planes differ the hulls differ more, but a rank draws only beyond its own near plane.)
+// region, even where a sliver of a hull covers no pixel centre under one camera. Both clip the box
+// at this rank's own near plane (PreparedFrame::clipping).
 void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width, int height, int margin,
   Footprint& scanned);
 
@@ -76,10 +84,14 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
   const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared);
 
 // The largest distance, in pixels along either axis, between where the two matrices put the
-// corners of the visible part (beyond a's near plane) of each non-empty box; infinite where one
-// puts a point behind the eye. Rounding in huge off-screen coordinates is forgiven at 1e-9 of
-// their size.
+// corners of the visible part of each non-empty box, beyond either matrix's near plane; infinite
+// where one puts a point behind the eye. Rounding in huge off-screen coordinates is forgiven at
+// 1e-9 of their size.
 double cameraDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds,
   int width, int height);
+
+// The same for depth (0.5 z / w + 0.5): the largest difference between the two matrices' depths
+// of those points, which differ where one clipping range was reset apart from the other.
+double depthDeviation(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const std::vector<Box>& bounds);
 
 } // namespace slic

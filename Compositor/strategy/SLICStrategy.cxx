@@ -210,15 +210,15 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const FrameDescription& had = scheduledFor_;
   const bool sameInputs = options_.reuseSchedule && hasSchedule_ && had.width == d.width && had.height == d.height &&
     had.marginPixels == d.marginPixels && had.hostRank == d.hostRank && had.viewProjection == d.viewProjection &&
-    had.bounds == d.bounds && scheduledForDrawn_ == frame.drawn;
+    had.bounds == d.bounds && scheduledForClipping_ == frame.clipping;
   if (sameInputs)
   {
     return;
   }
   hasSchedule_ = false;
-  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy, frame.drawn);
+  scheduler_.compute(d.bounds, view, me, me == d.hostRank, policy, frame.clipping);
   scheduledFor_ = d;
-  scheduledForDrawn_ = frame.drawn;
+  scheduledForClipping_ = frame.clipping;
   hasSchedule_ = true;
 }
 
@@ -232,7 +232,7 @@ bool SLICStrategy::geometryAgrees(const PreparedFrame& frame, bool failed, Stati
   {
     const FrameDescription& d = frame.description;
     const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
-    mine.checksum = scheduler_.geometryChecksum(d.bounds, view, frame.visibilityOrder);
+    mine.checksum = scheduler_.geometryChecksum(d.bounds, view, frame.visibilityOrder, frame.clipping.nearPlanes);
   }
   geometryRecords_.resize(size_t(communicator().size()));
   communicator().allGather(&mine, sizeof(mine), geometryRecords_.data());

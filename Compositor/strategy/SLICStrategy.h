@@ -86,7 +86,7 @@ private:
   StrategyOptions options_;
   FrameScheduler scheduler_;
   FrameDescription scheduledFor_; // what the schedule was computed for, while hasSchedule_
-  std::vector<PixelRect> scheduledForDrawn_;
+  FootprintClipping scheduledForClipping_;
   bool hasSchedule_ = false;
   RangeCodec codec_;
   MessageCompressor compressor_; // this frame's codec for every message

@@ -24,7 +24,8 @@ const char* describeCore(Problem problem)
     case Problem::HostOutOfRange: return "the host rank is outside the communicator";
     case Problem::NegativeMargin: return "the footprint margin must not be negative";
     case Problem::NearPlaneBehindEye:
-      return "the camera's near plane is not in front of the eye (w <= 0 beyond it)";
+      return "the camera's near plane is not in front of the eye: a rank's block beyond its near plane reaches "
+             "behind the host camera's eye (w <= 0)";
     case Problem::OverlappingBounds:
       return "ranks' bounds overlap, so no visibility order exists for ordered compositing";
     case Problem::BadResultBuffer:
@@ -36,6 +37,9 @@ const char* describeCore(Problem problem)
     case Problem::CameraDisagreement:
       return "a rank's camera differs from the host's by more than 0.01 pixel on the blocks' corners, so its "
              "image was rendered for another view";
+    case Problem::DepthRangeDisagreement:
+      return "a rank's camera maps depth to other near and far planes than the host's (its clipping range was "
+             "reset apart), so its depths cannot be compared with the others' in z-buffer mode";
     case Problem::UnsupportedFormat:
       return "this strategy does not support the image's pixel format or the frame's mode";
     case Problem::DecodeFailure: return "a received message does not hold the spans its schedule says";

@@ -32,6 +32,7 @@ enum class Problem : uint8_t
   DescriptionDisagreement,
   BoundsDisagreement,
   CameraDisagreement,
+  DepthRangeDisagreement,
   // This strategy could not composite the frame; the reference strategy can (not always after a
   // local failure: see problemsAnotherStrategyAvoids).
   UnsupportedFormat,

@@ -2,9 +2,11 @@
 
 #include "strategy/Strategy.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
+#include "vtkMath.h"
 #include "vtkMPICommunicator.h"
 #include "vtkMPI.h"
 #include "vtkMatrix4x4.h"
@@ -53,7 +55,7 @@ const char* describe(slic::Problem problem)
     "an option of the compositer is out of range (radix-k's RadixK must be at least 2; Compression is "
     "0 to 3)",
     "the host could not allocate the final image",
-    "a rank drew data that its bounds do not hold (SetDrawsOutsideBounds)",
+    "a rank drew data that its bounds do not hold (a visible prop outside LocalBounds, or SetDrawsOutsideBounds)",
     "a rank could not allocate the RGBA copy of its RGB pBuf",
   };
   const int index = int(problem) - int(slic::Problem::FirstCaller);
@@ -72,6 +74,18 @@ slic::ProblemSet problemsTheReferenceAvoids()
 bool boundsSet(const double* b)
 {
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
+}
+
+// Whether bounds hold drawn, to rounding (a millionth of the bounds' diagonal).
+bool boundsHold(const double* bounds, const double* drawn)
+{
+  if (!boundsSet(bounds))
+  {
+    return false;
+  }
+  vtkBoundingBox rounded(bounds);
+  rounded.Inflate(1e-6 * rounded.GetDiagonalLength());
+  return rounded.Contains(vtkBoundingBox(drawn)) != 0;
 }
 
 // The size of the image vtkSynchronizedRenderers captures from the renderer: its viewport in
@@ -298,6 +312,21 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
   return this->Strategy.get();
 }
 
+bool vtkSLICStrategyCompositer::DrawsOutsideLocalBounds()
+{
+  if (this->DrawsOutsideBounds)
+  {
+    return true;
+  }
+  if (!this->Renderer || (!this->OrderedCompositing && !boundsSet(this->LocalBounds)))
+  {
+    return false; // without bounds, z-buffer mode stands for the whole view frustum
+  }
+  double drawn[6];
+  this->Renderer->ComputeVisiblePropBounds(drawn);
+  return vtkMath::AreBoundsInitialized(drawn) && !boundsHold(this->LocalBounds, drawn);
+}
+
 void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBuf)
 {
   if (!this->MakeCommunicator(pBuf))
@@ -335,7 +364,8 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(MissingDepth);
   }
-  if (this->DrawsOutsideBounds)
+  // Only SLIC's footprints rest on the bounds; the other strategies send every pixel.
+  if (slic::algorithmNamed(this->Algorithm) == slic::Algorithm::SLIC && this->DrawsOutsideLocalBounds())
   {
     problems.report(DrawnOutsideBounds);
   }

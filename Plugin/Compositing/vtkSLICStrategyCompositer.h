@@ -150,13 +150,23 @@ public:
 
   ///@{
   /**
-   * This rank drew data that its LocalBounds do not hold (ParaView: geometry on a rank the data
-   * delivery gave no cut). Agreed by every rank: the frame then falls back to the reference
-   * strategy, which sends whole images, instead of losing what lies outside the footprint.
+   * This rank drew data that its LocalBounds do not hold, beyond what its renderer's props show
+   * (DrawsOutsideLocalBounds checks those itself). Agreed by every rank: a SLIC frame then falls
+   * back to the reference strategy, which sends whole images, instead of losing what lies
+   * outside the footprint (the other strategies send every pixel anyway). Default off.
    */
   vtkSetMacro(DrawsOutsideBounds, bool);
   vtkGetMacro(DrawsOutsideBounds, bool);
   ///@}
+
+  /**
+   * Whether this rank draws outside its LocalBounds now: DrawsOutsideBounds, or a visible prop of
+   * the renderer whose bounds LocalBounds do not hold to rounding (geometry beside the volume,
+   * such as an outline of the whole data on one rank, or a prop moved by its own transform), in
+   * ordered mode or wherever LocalBounds are set. Checked on every frame; such a frame falls back
+   * as DrawsOutsideBounds says.
+   */
+  bool DrawsOutsideLocalBounds();
 
   ///@{
   /**

@@ -102,7 +102,7 @@ vtkSynchronizedRenderers::vtkRawImage& vtkSLICSynchronizedRenderers::CaptureRend
 bool vtkSLICSynchronizedRenderers::FootprintRectangle(const int viewport[4], int rectangle[4])
 {
   auto* slic = vtkSLICCompositer::SafeDownCast(this->Compositer);
-  if (!slic || !slic->GetOrderedCompositing() || slic->GetFootprintCheck() || slic->GetDrawsOutsideBounds())
+  if (!slic || !slic->GetOrderedCompositing() || slic->GetFootprintCheck() || slic->DrawsOutsideLocalBounds())
   {
     return false;
   }

@@ -16,8 +16,8 @@
  * footprints, and its fallback, the reference strategy, then finds there what a rank that drew
  * only inside its bounds has there. It reads the whole image back when that premise is not taken
  * on trust or cannot hold: with FootprintCheck on (which counts drawn pixels outside the
- * footprints), DrawsOutsideBounds (which every rank that may draw outside its LocalBounds must
- * set), no LocalBounds, or a corner of them behind the camera.
+ * footprints), a rank that draws outside its LocalBounds (a visible prop they do not hold, or
+ * DrawsOutsideBounds), no LocalBounds, or a corner of them behind the camera.
  *
  * With any other vtkCompositer it composites exactly as vtkCompositedSynchronizedRenderers.
  */

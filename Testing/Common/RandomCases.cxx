@@ -196,6 +196,17 @@ bool RandomCaseGenerator::redrawCamera(RandomCase& c)
   return true;
 }
 
+RandomCase RandomCaseGenerator::nextDecomposed(int64_t maxPixels, int blocks)
+{
+  RandomCase c = next(maxPixels);
+  Box domain;
+  domain.min = { -1.0, -1.0, -1.0 };
+  domain.max = { 1.0, 1.0, 1.0 };
+  c.boxes = randomDecomposition(domain, blocks);
+  redrawCamera(c);
+  return c;
+}
+
 RandomCase RandomCaseGenerator::next(int64_t maxPixels)
 {
   RandomCase c;

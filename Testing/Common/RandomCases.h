@@ -37,6 +37,8 @@ public:
   // Draws a new camera for c's boxes and viewport (after either changed). False when every box is
   // empty, leaving c as it was.
   bool redrawCamera(RandomCase& c);
+  // A case whose boxes cut the cube [-1, 1]^3 into blocks (one per rank), with a camera drawn for them.
+  RandomCase nextDecomposed(int64_t maxPixels, int blocks);
   std::mt19937_64& engine() { return random_; }
 
 private:

@@ -332,12 +332,7 @@ TEST(Strategies, FootprintsClippedToTheDrawnRegionGiveTheSameImageOnRandomCases)
   int tighter = 0;
   for (int trial = 0; trial < 40; ++trial)
   {
-    RandomCase c = generator.next(160 * 160);
-    Box domain;
-    domain.min = { -1.0, -1.0, -1.0 };
-    domain.max = { 1.0, 1.0, 1.0 };
-    c.boxes = generator.randomDecomposition(domain, comm.size());
-    generator.redrawCamera(c);
+    RandomCase c = generator.nextDecomposed(160 * 160, comm.size());
     const CompositeMode mode = trial % 3 == 2 ? CompositeMode::ZBuffer : CompositeMode::Over;
     const PixelFormat format = trial % 2 ? PixelFormat::RGBA32F : PixelFormat::RGBA8;
     const int host = trial % comm.size();

@@ -8,7 +8,10 @@ compositer (slic, direct-send, binary-swap, radix-k). Rank 0 checks each result
   - against its own serial render of the whole volume (no compositing at all), and
   - SLIC's against direct send's, pixel for pixel: direct send ships every pixel, so equality
     proves that SLIC's footprints lost nothing at the block seams.
-And the volume composited by depth instead must fail with the same clear error on every rank.
+Every frame composites with the chosen strategy (no fallback). With geometry beside the volume (an
+outline of the whole volume on rank 0, which its bounds do not hold), SLIC must see the prop
+itself and fall back to whole images on every rank, giving direct send's image. And the volume
+composited by depth instead must fail with the same clear error on every rank.
 Exit status 0 when all hold; 1 with the reasons on rank 0 otherwise. --generate writes the
 baselines instead of comparing with them.
 """
@@ -23,6 +26,8 @@ import parallel_volume as pv  # noqa: E402
 from image_difference import load_png  # noqa: E402
 from render_check import as_rgb, compare, environment_ready, parse_arguments  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray  # noqa: E402
+from vtkmodules.vtkFiltersModeling import vtkOutlineFilter  # noqa: E402
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper  # noqa: E402
 
 ALGORITHMS = ["slic", "direct-send", "binary-swap", "radix-k"]
 # Block seams resample the volume: a few pixels differ from the serial render (measured: 0.014%
@@ -30,6 +35,38 @@ ALGORITHMS = ["slic", "direct-send", "binary-swap", "radix-k"]
 SERIAL_LIMITS = {"mean": 1.0, "beyond": 0.005}
 # The same renderer on the same kind of machine: baselines agree to rounding.
 BASELINE_LIMITS = {"mean": 0.5, "beyond": 0.002}
+
+
+def check_geometry_beside_the_volume(comm, controller, block, view):
+    """Rank 0 draws an outline of the whole volume beside its block (footprint check off, as users
+    run): SLIC must fall back on every rank, naming the prop, and give direct send's image."""
+    failures = []
+    outline = vtkActor()
+    if comm.Get_rank() == 0:
+        edges = vtkOutlineFilter()
+        edges.SetInputData(block.whole)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(edges.GetOutputPort())
+        outline.SetMapper(mapper)
+        block.renderer.AddActor(outline)
+    rendered, image, scratch = vtkUnsignedCharArray(), vtkUnsignedCharArray(), vtkUnsignedCharArray()
+    block.render(view, rendered)
+    results = {}
+    for algorithm in ("slic", "direct-send"):
+        compositer = pv.make_compositer(algorithm, controller, block)
+        image.DeepCopy(rendered)
+        compositer.CompositeBuffer(image, None, scratch, None)
+        results[algorithm] = as_rgb(image)
+        status, reason = compositer.GetLastFrameStatus(), compositer.GetLastFallbackReason()
+        expected = compositer.FELL_BACK if algorithm == "slic" else compositer.COMPOSITED
+        if compositer.GetLastError() or status != expected or (algorithm == "slic" and "visible prop" not in reason):
+            failures.append(f"rank {comm.Get_rank()}, {algorithm} with an outline on rank 0: status {status}, "
+                            f"'{reason or compositer.GetLastError()}'")
+    if comm.Get_rank() == 0:
+        block.renderer.RemoveActor(outline)
+        if (results["slic"] != results["direct-send"]).any():
+            failures.append("with an outline on rank 0, SLIC's image differs from direct send's")
+    return failures
 
 
 def main():
@@ -59,6 +96,8 @@ def main():
                 continue
             if compositer.GetPixelsOutsideFootprint():
                 failures.append(f"{algorithm}: {compositer.GetPixelsOutsideFootprint()} drawn pixels outside footprints")
+            if compositer.GetLastFrameStatus() != compositer.COMPOSITED:
+                failures.append(f"{algorithm}: fell back: {compositer.GetLastFallbackReason()}")
             results[algorithm] = as_rgb(image)
             if rank == 0:
                 print(f"view {view}, {algorithm}: {compositer.GetBytesSentTotal()} bytes sent, "
@@ -80,6 +119,7 @@ def main():
                     [("serial render", reference, SERIAL_LIMITS), ("baseline", expected, BASELINE_LIMITS)], failures)
         if "slic" in results and "direct-send" in results and (results["slic"] != results["direct-send"]).any():
             failures.append(f"view {view}: SLIC's image differs from direct send's, so a footprint lost pixels")
+    failures += check_geometry_beside_the_volume(comm, controller, block, int(args.views.split(",")[0]))
     # A volume writes no depth: compositing it by depth must be refused, on every rank, not
     # turned into a wrong image.
     depth = vtkFloatArray()

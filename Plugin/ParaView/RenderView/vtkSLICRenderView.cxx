@@ -4,7 +4,6 @@
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
-#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkCompositedSynchronizedRenderers.h"
 #include "vtkDirectSendCompositer.h"
@@ -25,18 +24,6 @@
 
 namespace
 {
-// Whether the cut holds the drawn bounds, to rounding (a millionth of the cut's diagonal).
-bool holds(const vtkBoundingBox& cut, const double drawn[6])
-{
-  if (!cut.IsValid())
-  {
-    return false;
-  }
-  vtkBoundingBox rounded(cut);
-  rounded.Inflate(1e-6 * cut.GetDiagonalLength());
-  return rounded.Contains(vtkBoundingBox(drawn)) != 0;
-}
-
 vtkSmartPointer<vtkSLICStrategyCompositer> newCompositer(int algorithm)
 {
   switch (algorithm)
@@ -350,14 +337,12 @@ void vtkSLICRenderView::SetCompositerBounds(bool ordered)
       cut.GetBounds(bounds);
     }
   }
-  this->Compositer->SetLocalBounds(bounds);
   // ParaView does not keep everything a rank draws inside its cut: data it kept on fewer ranks
   // beside data it distributed (a rank without a cut, or a cut that does not hold the rank's
-  // share), or props every rank draws whole (the data axes grid). Such a frame falls back to
-  // sending whole images, and this rank reads its whole image back.
-  double drawn[6];
-  this->GetRenderer()->ComputeVisiblePropBounds(drawn);
-  this->Compositer->SetDrawsOutsideBounds(ordered && vtkMath::AreBoundsInitialized(drawn) && !holds(cut, drawn));
+  // share), or props every rank draws whole (the data axes grid). The compositer finds such props
+  // itself (DrawsOutsideLocalBounds): the frame falls back to sending whole images, and this rank
+  // reads its whole image back.
+  this->Compositer->SetLocalBounds(bounds);
 }
 
 double vtkSLICRenderView::GetLastCompositeTime()
