@@ -489,37 +489,68 @@ TEST(CameraAgreement, AClippingRangeThatCutsABlockIsFollowedFromFrameToFrame)
 }
 
 // A rank whose own near plane leaves part of its block behind the eye: the same error on every
-// rank, naming it. (Its own camera shares the host's eye; one that has the part in front of its
-// own eye is another view, CameraDisagreement, tested with the stale cameras.)
-TEST(CameraAgreement, ABlockBehindTheEyeBeyondItsOwnersNearPlaneIsAnErrorNamingTheOwner)
+// rank, naming it. A rank whose own camera has its block in front of its eye where the host's has
+// it behind is another view: the camera error, naming it, rather than the near plane's.
+TEST(CameraAgreement, ABlockBehindTheHostsEyeIsAnErrorNamingItsOwner)
 {
   Communicator comm(MPI_COMM_WORLD);
   std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
-  const int owner = comm.size() - 1;
-  std::vector<Box> bounds = cubeBlocks(comm.size(), 0);
-  const Box& inside = bounds[size_t(owner)];
-  const Eigen::Vector3d eye = 0.5 * (inside.min + inside.max);
+  const int ranks = comm.size(), last = ranks - 1;
+  // Slabs along x, the host's eye at the centre of the last one, looking along +x.
+  std::vector<Box> slabs(static_cast<size_t>(ranks));
+  for (int r = 0; r < ranks; ++r)
+  {
+    slabs[r].min = { double(r) / ranks, 0.0, 0.0 };
+    slabs[r].max = { double(r + 1) / ranks, 1.0, 1.0 };
+  }
+  const Eigen::Vector3d eye((last + 0.5) / ranks, 0.5, 0.5), along(1.0, 0.0, 0.0), up(0.0, 0.0, 1.0);
+  const Eigen::Matrix4d lens = perspective(1.0, 4.0 / 3.0, 0.01, 10.0);
   FrameDescription frame;
   frame.width = 40;
   frame.height = 30;
-  frame.bounds = bounds;
-  frame.hostRank = 0;
-  frame.viewProjection = perspective(1.0, 4.0 / 3.0, 0.01, 10.0) *
-    lookAt(eye, eye + Eigen::Vector3d(1.0, 0.3, 0.2), Eigen::Vector3d(0.0, 0.0, 1.0));
-  if (comm.rank() == owner)
-  {
-    // Near plane 1 >= 0: everywhere, behind the eye too.
-    frame.viewProjection.row(2) = Eigen::RowVector4d(0, 0, 0, 1) - frame.viewProjection.row(3);
-  }
+  frame.bounds = slabs;
   Image local(PixelFormat::RGBA8, frame.width, frame.height, false), result = local;
   local.clear();
-  for (Candidate& candidate : candidates)
+  struct Case
   {
-    const std::string message = frameErrorOf(*candidate.strategy, frame, local.view(), result.view());
-    const std::string text = "near plane is not in front of the eye: a rank's block beyond its near plane reaches "
-                             "behind the host camera's eye (w <= 0) (first on rank " + std::to_string(owner) + ")";
-    EXPECT_NE(message.find(text), std::string::npos)
-      << candidate.config.label() << ", rank " << comm.rank() << ": '" << message << "'";
-    EXPECT_EQ(ranksWithError(comm, message), uint64_t(comm.size())) << candidate.config.label();
+    int rank, host;
+    const char* text;
+    bool needsAnotherRank;
+  };
+  const Case cases[] = {
+    // The last rank's near plane 1 >= 0: everywhere, behind the eye too.
+    { last, 0, "near plane is not in front of the eye: a rank's block beyond its near plane reaches behind the "
+               "host camera's eye (w <= 0)", false },
+    // The host's eye on rank 0's slab's far face, looking away from it; rank 0's own camera behind it.
+    { 0, last, "a rank's camera differs from the host's by more than 0.01 pixel", true },
+  };
+  for (const Case& c : cases)
+  {
+    if (c.needsAnotherRank && ranks < 2)
+    {
+      continue;
+    }
+    frame.hostRank = c.host;
+    const Eigen::Vector3d hostEye = c.rank == 0 ? Eigen::Vector3d(1.0 / ranks, 0.5, 0.5) : eye;
+    frame.viewProjection = lens * lookAt(hostEye, hostEye + along, up);
+    if (comm.rank() == c.rank && c.rank == last)
+    {
+      frame.viewProjection.row(2) = Eigen::RowVector4d(0, 0, 0, 1) - frame.viewProjection.row(3);
+    }
+    else if (comm.rank() == c.rank)
+    {
+      const Eigen::Vector3d behind(-2.0, 0.5, 0.5);
+      frame.viewProjection = lens * lookAt(behind, behind + along, up);
+    }
+    for (Candidate& candidate : candidates)
+    {
+      const std::string message = frameErrorOf(*candidate.strategy, frame, local.view(), result.view());
+      const std::string text = std::string(c.text);
+      const std::string named = "(first on rank " + std::to_string(c.rank) + ")";
+      const size_t at = message.find(text);
+      EXPECT_TRUE(at != std::string::npos && message.find(named, at) != std::string::npos)
+        << candidate.config.label() << ", rank " << comm.rank() << ": '" << message << "'";
+      EXPECT_EQ(ranksWithError(comm, message), uint64_t(ranks)) << candidate.config.label();
+    }
   }
 }
