@@ -140,10 +140,9 @@ AgreementRecord recordOf(const FrameDescription& frame, PixelFormat format, int 
 // This rank's drawn region into its record, where its own box and camera can be projected and
 // its images passed their checks.
 void measureDrawnRegion(const FrameDescription& frame, const ConstImageView& local, int rank, ProblemSet problems,
-  Footprint& scanned, AgreementRecord& record)
+  Footprint& scanned, std::vector<Eigen::Vector4d>& clipped, AgreementRecord& record)
 {
   const size_t own = frame.boundsScope == FrameDescription::BoundsScope::EveryRank ? size_t(rank) : 0;
-  std::vector<Eigen::Vector4d> clipped;
   if (!problems.isEmpty() || own >= frame.bounds.size() || !frame.bounds[own].isFinite() ||
     !inFrontOfTheEye(frame.bounds[own], nearPlaneOf(frame.viewProjection), frame.viewProjection, clipped))
   {
@@ -218,7 +217,7 @@ void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
   }
   // Each box as its owner rendered it, beyond its own near plane, must lie in front of the eye. Where
   // it does under the owner's own camera, the two cameras are different views.
-  std::vector<Eigen::Vector4d> clipped;
+  std::vector<Eigen::Vector4d>& clipped = prepared.clipped;
   for (int rank = 0; rank < ranks; ++rank)
   {
     const Box& box = agreed.bounds[rank];
@@ -336,7 +335,7 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
   AgreementRecord mine = recordOf(frame, local.format, rank, problems);
   if (support.measuresDrawnRegion)
   {
-    measureDrawnRegion(frame, local, rank, problems, prepared.scanned, mine);
+    measureDrawnRegion(frame, local, rank, problems, prepared.scanned, prepared.clipped, mine);
   }
   communicator.allGather(&mine, sizeof(mine), prepared.records.data());
   FootprintClipping& clipping = prepared.clipping;

@@ -57,6 +57,7 @@ struct PreparedFrame
   FootprintClipping clipping;
   double agreementSeconds = 0.0;
   Footprint scanned; // scratch, reused: where this rank looks for its drawn region
+  std::vector<Eigen::Vector4d> clipped; // scratch, reused: a box's vertices beyond a near plane
 };
 
 struct StrategySupport
