@@ -10,7 +10,6 @@ namespace slic
 {
 namespace
 {
-constexpr size_t HeaderBytes = 2 * sizeof(uint32_t);
 // Records never count more pixels than a header word holds.
 constexpr size_t LongestRecord = std::numeric_limits<uint32_t>::max();
 
@@ -68,25 +67,6 @@ bool fourClear(const uint8_t* first)
 }
 
 template <size_t PixelBytes>
-size_t leadingClear(const uint8_t* color, size_t count)
-{
-  size_t n = 0;
-  for (; n + 4 <= count; n += 4)
-  {
-    const uint8_t* four = color + n * PixelBytes;
-    if (!fourClear<PixelBytes>(four))
-    {
-      break;
-    }
-  }
-  while (n < count && isClear<PixelBytes>(color + n * PixelBytes))
-  {
-    ++n;
-  }
-  return n;
-}
-
-template <size_t PixelBytes>
 size_t trailingClear(const uint8_t* color, size_t count)
 {
   size_t n = 0;
@@ -105,12 +85,88 @@ size_t trailingClear(const uint8_t* color, size_t count)
   return n;
 }
 
-uint8_t* writeRecord(uint8_t* out, size_t background, const uint8_t* color, const float* depth, size_t first,
-  size_t active, size_t colorBytes)
+// Fast path for stretch() in over mode, both ways: whole-word tests, one branch per four pixels.
+template <size_t PixelBytes>
+size_t clearRun(const uint8_t* color, size_t start, size_t limit)
 {
-  const uint32_t header[2] = { uint32_t(background), uint32_t(active) };
-  std::memcpy(out, header, HeaderBytes);
-  out += HeaderBytes;
+  size_t end = start;
+  for (; end + 4 <= limit && fourClear<PixelBytes>(color + end * PixelBytes); end += 4)
+  {
+  }
+  while (end < limit && isClear<PixelBytes>(color + end * PixelBytes))
+  {
+    ++end;
+  }
+  return end - start;
+}
+
+template <size_t PixelBytes>
+bool noneOfFourClear(const uint8_t* first)
+{
+  return !isClear<PixelBytes>(first) & !isClear<PixelBytes>(first + PixelBytes) &
+    !isClear<PixelBytes>(first + 2 * PixelBytes) & !isClear<PixelBytes>(first + 3 * PixelBytes);
+}
+
+template <size_t PixelBytes>
+size_t unclearRun(const uint8_t* color, size_t start, size_t limit)
+{
+  size_t end = start;
+  for (; end + 4 <= limit && noneOfFourClear<PixelBytes>(color + end * PixelBytes); end += 4)
+  {
+  }
+  while (end < limit && !isClear<PixelBytes>(color + end * PixelBytes))
+  {
+    ++end;
+  }
+  return end - start;
+}
+
+// The background (backgroundRun) or non-background (dataRun) pixels from start, up to limit.
+size_t backgroundRun(const uint8_t* color, const float* depth, size_t start, size_t limit, const PixelLayout& layout)
+{
+  if (!depth)
+  {
+    return layout.colorBytes() == 4 ? clearRun<4>(color, start, limit) : clearRun<16>(color, start, limit);
+  }
+  return stretch(color, depth, start, limit, layout.colorBytes(), true);
+}
+
+size_t dataRun(const uint8_t* color, const float* depth, size_t start, size_t limit, const PixelLayout& layout)
+{
+  if (!depth)
+  {
+    return layout.colorBytes() == 4 ? unclearRun<4>(color, start, limit) : unclearRun<16>(color, start, limit);
+  }
+  return stretch(color, depth, start, limit, layout.colorBytes(), false);
+}
+
+// The longest background gap between data pixels that costs no more bytes sent as pixels than as
+// the record that leaving it out would start: with 4-byte headers one pixel of RGBA8, none with
+// depth or of RGBA32F.
+size_t longestSentGap(size_t headerBytes, const PixelLayout& layout)
+{
+  return headerBytes / layout.wireBytes();
+}
+
+uint8_t* writeHeader(uint8_t* out, size_t headerBytes, size_t background, size_t active)
+{
+  if (headerBytes == 2 * sizeof(uint16_t))
+  {
+    const uint16_t header[2] = { uint16_t(background), uint16_t(active) };
+    std::memcpy(out, header, sizeof(header));
+  }
+  else
+  {
+    const uint32_t header[2] = { uint32_t(background), uint32_t(active) };
+    std::memcpy(out, header, sizeof(header));
+  }
+  return out + headerBytes;
+}
+
+uint8_t* writeRecord(uint8_t* out, size_t headerBytes, size_t background, const uint8_t* color, const float* depth,
+  size_t first, size_t active, size_t colorBytes)
+{
+  out = writeHeader(out, headerBytes, background, active);
   std::memcpy(out, color + first * colorBytes, active * colorBytes);
   out += active * colorBytes;
   if (depth)
@@ -124,11 +180,7 @@ uint8_t* writeRecord(uint8_t* out, size_t background, const uint8_t* color, cons
 
 size_t leadingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout)
 {
-  if (!layout.hasDepth())
-  {
-    return layout.colorBytes() == 4 ? leadingClear<4>(color, count) : leadingClear<16>(color, count);
-  }
-  return stretch(color, depth, 0, count, layout.colorBytes(), true);
+  return backgroundRun(color, layout.hasDepth() ? depth : nullptr, 0, count, layout);
 }
 
 size_t trailingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout)
@@ -143,7 +195,7 @@ size_t trailingBackground(const uint8_t* color, const float* depth, size_t count
 size_t activePixelCapacity(size_t pixels, const PixelLayout& layout)
 {
   // Every record but the first starts with at least one background pixel after an active one.
-  return (pixels / 2 + 1) * HeaderBytes + pixels * layout.wireBytes();
+  return (pixels / 2 + 1) * recordHeaderBytes(pixels) + pixels * layout.wireBytes();
 }
 
 uint8_t* encodeActivePixels(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
@@ -151,23 +203,35 @@ uint8_t* encodeActivePixels(const uint8_t* color, const float* depth, size_t cou
 {
   const size_t colorBytes = layout.colorBytes();
   const float* depthOrNull = layout.hasDepth() ? depth : nullptr;
+  const size_t headerBytes = recordHeaderBytes(count);
+  const size_t sentGap = longestSentGap(headerBytes, layout);
   size_t offset = 0;
   while (offset < count)
   {
     const size_t limit = std::min(count, offset + LongestRecord);
-    const size_t background = stretch(color, depthOrNull, offset, limit, colorBytes, true);
-    const size_t activeLimit = std::min(count, offset + background + LongestRecord);
-    const size_t active = stretch(color, depthOrNull, offset + background, activeLimit, colorBytes, false);
-    const size_t first = offset + background;
-    out = writeRecord(out, background, color, depthOrNull, first, active, colorBytes);
-    offset = first + active;
+    const size_t first = offset + backgroundRun(color, depthOrNull, offset, limit, layout);
+    const size_t activeLimit = std::min(count, first + LongestRecord);
+    size_t end = first;
+    while (end < activeLimit)
+    {
+      end += dataRun(color, depthOrNull, end, activeLimit, layout);
+      // A gap that would cost more as a record than as pixels travels with the stretch.
+      const size_t gap = backgroundRun(color, depthOrNull, end, std::min(activeLimit, end + sentGap + 1), layout);
+      if (gap == 0 || gap > sentGap)
+      {
+        break;
+      }
+      end += gap;
+    }
+    out = writeRecord(out, headerBytes, first - offset, color, depthOrNull, first, end - first, colorBytes);
+    offset = end;
   }
   return out;
 }
 
 size_t trimmedEndsCapacity(size_t pixels, const PixelLayout& layout)
 {
-  return 2 * HeaderBytes + pixels * layout.wireBytes();
+  return 2 * recordHeaderBytes(pixels) + pixels * layout.wireBytes();
 }
 
 uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
@@ -179,15 +243,16 @@ uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t coun
   }
   const size_t colorBytes = layout.colorBytes();
   const float* depthOrNull = layout.hasDepth() ? depth : nullptr;
+  const size_t headerBytes = recordHeaderBytes(count);
   const size_t lead = leadingBackground(color, depthOrNull, count, layout);
   if (lead == count)
   {
-    return count > 0 ? writeRecord(out, count, color, depthOrNull, 0, 0, colorBytes) : out;
+    return count > 0 ? writeRecord(out, headerBytes, count, color, depthOrNull, 0, 0, colorBytes) : out;
   }
   const size_t tail = trailingBackground(color + lead * colorBytes, depthOrNull ? depthOrNull + lead : nullptr,
     count - lead, layout);
-  out = writeRecord(out, lead, color, depthOrNull, lead, count - lead - tail, colorBytes);
-  return tail > 0 ? writeRecord(out, tail, color, depthOrNull, count, 0, colorBytes) : out;
+  out = writeRecord(out, headerBytes, lead, color, depthOrNull, lead, count - lead - tail, colorBytes);
+  return tail > 0 ? writeRecord(out, headerBytes, tail, color, depthOrNull, count, 0, colorBytes) : out;
 }
 
 const uint8_t* skipActivePixels(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout)

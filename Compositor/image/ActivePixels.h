@@ -5,8 +5,12 @@
 // zero bits and, in z-buffer mode, depth 1. Blending a background pixel changes nothing, so
 // leaving it out is exact.
 //
-// Encoding of count pixels: records { uint32 background; uint32 active; colour[active];
-// depth[active] (z-buffer mode) } until count pixels are covered. No record is empty.
+// Encoding of count pixels: records { background; active; colour[active]; depth[active] (z-buffer
+// mode) } until count pixels are covered. No record is empty. The two counts are uint16 when count
+// fits one (every row segment of an image up to 65,535 pixels wide), uint32 otherwise: the receiver
+// knows count, so the width needs no flag, and a span's record costs 4 bytes, not 8 (IceT's run
+// lengths are 8). A gap of background between data pixels is left out only where that saves
+// bytes, so a gap no longer than a header travels as pixels.
 //
 // The same records also carry a range trimmed at its ends: the background before its first and
 // after its last non-background pixel is left out, and everything between travels as one active
@@ -39,19 +43,26 @@ size_t trimmedEndsCapacity(size_t pixels, const PixelLayout& layout);
 uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout,
   uint8_t* out);
 
-// Calls visit(offset, n, color, depth) for each stretch of n active pixels starting offset pixels
-// into the run; depth is null in over mode. Returns the end of the encoding, or null when
-// [in, end) does not start with a valid encoding of exactly count pixels. Never reads outside
-// [in, end).
-template <typename Visit>
-const uint8_t* forEachActiveRun(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout,
+// Counts up to this travel in uint16 record headers.
+constexpr size_t ShortRecordPixels = 0xffff;
+
+// The bytes of one record's header in an encoding of count pixels.
+inline size_t recordHeaderBytes(size_t count)
+{
+  return count <= ShortRecordPixels ? 2 * sizeof(uint16_t) : 2 * sizeof(uint32_t);
+}
+
+namespace detail
+{
+template <typename Count, typename Visit>
+const uint8_t* forEachRecord(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout,
   Visit&& visit)
 {
   const size_t pixelBytes = layout.wireBytes();
   size_t offset = 0;
   while (offset < count)
   {
-    uint32_t header[2];
+    Count header[2];
     if (size_t(end - in) < sizeof(header))
     {
       return nullptr;
@@ -76,6 +87,19 @@ const uint8_t* forEachActiveRun(const uint8_t* in, const uint8_t* end, size_t co
     offset += active;
   }
   return in;
+}
+} // namespace detail
+
+// Calls visit(offset, n, color, depth) for each stretch of n active pixels starting offset pixels
+// into the run; depth is null in over mode. Returns the end of the encoding, or null when
+// [in, end) does not start with a valid encoding of exactly count pixels. Never reads outside
+// [in, end).
+template <typename Visit>
+const uint8_t* forEachActiveRun(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout,
+  Visit&& visit)
+{
+  return count <= ShortRecordPixels ? detail::forEachRecord<uint16_t>(in, end, count, layout, visit)
+                                    : detail::forEachRecord<uint32_t>(in, end, count, layout, visit);
 }
 
 // The end of the encoding of count pixels at in, or null when it is not valid.

@@ -20,7 +20,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   const PixelLayout layout{ data[0] % 2 ? PixelFormat::RGBA32F : PixelFormat::RGBA8,
     data[1] % 2 ? CompositeMode::ZBuffer : CompositeMode::Over };
   const RangeCodec codec(layout, data[2] % 4 != 0);
-  const int width = 1 + data[3] % 64, height = 4;
+  // With data[3]'s top bit, one row past 65,535 pixels, whose records count in uint32.
+  const bool wide = data[3] & 0x80;
+  const int width = (wide ? 65536 : 1) + data[3] % 64, height = wide ? 1 : 4;
   Image image(layout.format, width, height, layout.hasDepth());
   image.clear();
   ImageView view = image.view();

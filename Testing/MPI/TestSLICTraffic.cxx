@@ -123,7 +123,7 @@ TEST(SLICTraffic, CountsEqualTheSchedulesPredictionAndRespectTheBounds)
 }
 
 // On images with data in every pixel, active-pixel encoding and trimmed ends cost each travelling
-// span one 8-byte record header; the host-aware policy matches its schedule too, and never lets
+// span one record header, 4 bytes (two uint16 counts: every span here is under 65,536 pixels); the host-aware policy matches its schedule too, and never lets
 // more into the host than the paper's rule.
 TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
 {
@@ -161,7 +161,7 @@ TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
           continue;
         }
         const Traffic predicted = predictFromSchedule(slic.schedule(), host, wireBytesPerPixel(PixelFormat::RGBA8, mode));
-        const uint64_t header = records ? 8 : 0;
+        const uint64_t header = records ? 4 : 0;
         const std::string where = scene.describe() + (activePixels ? " rle" : records ? " trim" : "") +
           (hostAware ? " host-aware" : "");
         EXPECT_EQ(summary.bytesSentTotal, predicted.sent + header * predicted.transfers) << where;
@@ -204,12 +204,12 @@ TEST(SLICTraffic, TrimmedEndsLeaveTheClearedColumnsOut)
     const Traffic bound = predictTransfers(trimmed.schedule(), 0,
       [&](const Span& span) {
         const int kept = std::max(0, std::min(span.x1, right) - std::max(span.x0, cleared));
-        return kept == 0 ? uint64_t(8) : 4 * uint64_t(kept) + 16; // one record of background, or two at most
+        return kept == 0 ? uint64_t(4) : 4 * uint64_t(kept) + 8; // one record of background, or two at most
       });
     const uint64_t trimmedBytes = trimmed.summary().bytesSentTotal;
     EXPECT_EQ(dense.summary().bytesSentTotal, denseTraffic.sent) << scene.describe();
     EXPECT_LE(trimmedBytes, bound.sent) << scene.describe();
-    EXPECT_LT(bound.sent, denseTraffic.sent + 8 * denseTraffic.transfers) << "untrimmed spans would pass too";
+    EXPECT_LT(bound.sent, denseTraffic.sent + 4 * denseTraffic.transfers) << "untrimmed spans would pass too";
   }
 }
 

@@ -2,7 +2,8 @@
 // form on a dense scene (every pixel of every image carries data): direct send and radix-k send
 // A(1 - 1/n) pixels per rank before collection, binary swap log2 n rounds for a power of two
 // (and a fold first otherwise), and each rank that is not the host sends its final A/n (or A/p).
-// With active-pixel encoding a dense range costs one 8-byte record header more.
+// With active-pixel encoding a dense range costs one record header more: 4 bytes up to 65,535
+// pixels, 8 beyond.
 #include "MPICase.h"
 #include "geometry/Viewpoint.h"
 #include "schedule/VisibilityOrder.h"
@@ -19,15 +20,20 @@ namespace
 constexpr int Width = 8;
 constexpr int Height = 5040;
 constexpr uint64_t Pixels = uint64_t(Width) * Height;
-constexpr uint64_t HeaderBytes = 8;
+
+uint64_t recordHeader(uint64_t rangePixels)
+{
+  return rangePixels <= 65535 ? 4 : 8;
+}
 
 struct Expected
 {
   uint64_t bytes = 0;
   uint64_t messages = 0;
+  // pixels in ranges ranges of equal length.
   void send(uint64_t pixels, uint64_t ranges, size_t pixelBytes, bool activePixels)
   {
-    bytes += pixels * pixelBytes + (activePixels ? ranges * HeaderBytes : 0);
+    bytes += pixels * pixelBytes + (activePixels ? ranges * recordHeader(pixels / ranges) : 0);
     ++messages;
   }
 };

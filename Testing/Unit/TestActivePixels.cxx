@@ -92,6 +92,70 @@ TEST(ActivePixels, RoundTripsEveryLayoutWithinTheCapacity)
 }
 
 // A pixel is background when its colour is all zero bits and, in z-buffer mode, its depth is 1.
+bool isBackgroundPixel(const ConstImageView& view, const PixelLayout& layout, int x);
+
+// The fewest bytes records can carry width pixels in, from the pixels one by one: the first
+// record's header, every data pixel, and for each gap after a data pixel (between data, or at the
+// end) whichever is smaller, a new record's header or the gap's pixels sent as data. A header is
+// two uint16 counts up to 65,535 pixels, two uint32 counts beyond.
+size_t fewestRecordBytes(const ConstImageView& view, const PixelLayout& layout, int width)
+{
+  const size_t header = width <= 65535 ? 4 : 8;
+  size_t bytes = header;
+  int x = 0;
+  while (x < width && isBackgroundPixel(view, layout, x))
+  {
+    ++x;
+  }
+  while (x < width)
+  {
+    int gapStart = x;
+    while (x < width && !isBackgroundPixel(view, layout, x))
+    {
+      ++x;
+    }
+    bytes += size_t(x - gapStart) * layout.wireBytes();
+    gapStart = x;
+    while (x < width && isBackgroundPixel(view, layout, x))
+    {
+      ++x;
+    }
+    bytes += std::min(header, size_t(x - gapStart) * layout.wireBytes());
+  }
+  return bytes;
+}
+
+// Every encoding is the smallest the format allows, in every layout, with uint16 counts and, past
+// 65,535 pixels, uint32 counts; and it decodes to the pixels themselves.
+TEST(ActivePixels, EncodingIsTheFewestBytesTheRecordsAllow)
+{
+  std::mt19937 random(13);
+  for (const PixelLayout& layout : Layouts)
+  {
+    for (int trial = 0; trial < 306; ++trial)
+    {
+      const int wide[] = { 65535, 65536, 70001 };
+      const int width = trial < 300 ? 1 + int(random() % 300) : wide[trial % 3];
+      const Image image = randomRuns(layout, width, random);
+      const ConstImageView view = image.view();
+      const RangeCodec codec(layout, true);
+      std::vector<uint8_t> wire(codec.capacity(width));
+      const uint8_t* end = codec.pack(view, { 0, width }, wire.data());
+      ASSERT_EQ(size_t(end - wire.data()), fewestRecordBytes(view, layout, width)) << "width " << width;
+
+      Image decoded(layout.format, width, 1, layout.hasDepth());
+      ImageView out = decoded.view();
+      ASSERT_EQ(accumulatePacked(codec, wire.data(), end, size_t(width), out.color, out.depth, true), end);
+      ASSERT_EQ(std::memcmp(out.color, view.color, view.colorBytes), 0) << "width " << width;
+      if (layout.hasDepth())
+      {
+        ASSERT_EQ(std::memcmp(out.depth, view.depth, size_t(width) * sizeof(float)), 0);
+      }
+    }
+  }
+}
+
+// A pixel is background when its colour is all zero bits and, in z-buffer mode, its depth is 1.
 bool isBackgroundPixel(const ConstImageView& view, const PixelLayout& layout, int x)
 {
   const uint8_t* pixel = view.colorAt(x, 0);
@@ -130,7 +194,7 @@ TEST(TrimmedEnds, KeepExactlyWhatLiesBetweenTheFirstAndLastDataPixel)
       const RangeCodec codec(layout, RangeEncoding::TrimmedEnds);
       std::vector<uint8_t> wire(codec.capacity(width));
       const uint8_t* end = codec.pack(view, { 0, width }, wire.data());
-      ASSERT_EQ(size_t(end - wire.data()), headers * 2 * sizeof(uint32_t) + kept * layout.wireBytes())
+      ASSERT_EQ(size_t(end - wire.data()), headers * recordHeaderBytes(size_t(width)) + kept * layout.wireBytes())
         << "width " << width << ", data pixels " << first << " to " << last;
       ASSERT_LE(size_t(end - wire.data()), wire.size());
 
@@ -324,11 +388,12 @@ TEST(ActivePixels, RejectsEveryTruncationAndCorruptHeaders)
       const auto copy = exactCopy(wire.data(), cut);
       EXPECT_EQ(skipActivePixels(copy.get(), copy.get() + cut, size_t(width), layout), nullptr) << "cut at " << cut;
     }
-    // A first record that claims too many pixels, or none.
-    for (const uint32_t header : { uint32_t(width + 1), uint32_t(0) })
+    // A first record that claims too many pixels, or none (a width this small has uint16 counts).
+    ASSERT_EQ(recordHeaderBytes(size_t(width)), 2 * sizeof(uint16_t));
+    for (const uint16_t header : { uint16_t(width + 1), uint16_t(0) })
     {
       auto copy = exactCopy(wire.data(), size);
-      const uint32_t words[2] = { header, 0 };
+      const uint16_t words[2] = { header, 0 };
       std::memcpy(copy.get(), words, sizeof(words));
       EXPECT_EQ(skipActivePixels(copy.get(), copy.get() + size, size_t(width), layout), nullptr);
     }
