@@ -4,6 +4,9 @@
 #include <zstd.h>
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -35,7 +38,61 @@ void writeAt(uint8_t* at, T value)
 {
   std::memcpy(at, &value, sizeof(T));
 }
+
+// The filter's byte loops, readable: each byte less (or plus, restored) the byte a stride before.
+void subtractBytes(const uint8_t* in, size_t from, size_t bytes, uint8_t* out)
+{
+  for (size_t i = from; i < bytes; ++i)
+  {
+    out[i] = uint8_t(in[i] - (i >= FilterStride ? in[i - FilterStride] : 0));
+  }
+}
+
+void addBytes(uint8_t* bytes, size_t from, size_t count)
+{
+  for (size_t i = from; i < count; ++i)
+  {
+    bytes[i] = uint8_t(bytes[i] + (i >= FilterStride ? bytes[i - FilterStride] : 0));
+  }
+}
+static_assert(FilterStride == 4, "the vector filter shifts by one 32-bit lane");
 } // namespace
+
+// Fast path (SSE2, every x86-64) for the byte loops: 16 bytes a step. The inverse is a prefix sum
+// over the four 32-bit lanes (shift and add twice), plus the last lane restored before it.
+// Filtering whole images at 16 ranks on 2 cores, the word-wise loops cost more than the bytes
+// they saved (Benchmarks.md, "The delta filter").
+void subtractPrevious(const uint8_t* in, size_t bytes, uint8_t* out)
+{
+  size_t done = 0;
+#if defined(__SSE2__)
+  for (; done + 16 <= bytes; done += 16)
+  {
+    const __m128i now = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + done));
+    const __m128i before = done == 0 ? _mm_slli_si128(now, 4)
+                                     : _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + done - FilterStride));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + done), _mm_sub_epi8(now, before));
+  }
+#endif
+  subtractBytes(in, done, bytes, out);
+}
+
+void addPrevious(uint8_t* bytes, size_t count)
+{
+  size_t done = 0;
+#if defined(__SSE2__)
+  __m128i restored = _mm_setzero_si128();
+  for (; done + 16 <= count; done += 16)
+  {
+    __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + done));
+    x = _mm_add_epi8(x, _mm_slli_si128(x, 4));
+    x = _mm_add_epi8(x, _mm_slli_si128(x, 8));
+    restored = _mm_add_epi8(x, _mm_shuffle_epi32(restored, 0xff));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(bytes + done), restored);
+  }
+#endif
+  addBytes(bytes, done, count);
+}
 
 const char* nameOf(Compression compression)
 {
@@ -112,6 +169,9 @@ size_t MessageCompressor::compress(const uint8_t* payload, size_t bytes, uint8_t
     std::memcpy(out, payload, bytes);
     return bytes;
   }
+  filtered_.resize(bytes);
+  subtractPrevious(payload, bytes, filtered_.data());
+  payload = filtered_.data();
   writeAt<uint64_t>(out, bytes);
   uint8_t* cursor = out + HeaderBytes;
   for (size_t done = 0; done < bytes; done += BlockBytes)
@@ -205,8 +265,13 @@ bool MessageCompressor::decompress(
     }
     cursor = data + packed;
   }
+  if (cursor != end)
+  {
+    return false;
+  }
+  addPrevious(out, length);
   *payload = length;
-  return cursor == end;
+  return true;
 }
 
 } // namespace slic

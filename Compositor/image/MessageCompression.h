@@ -1,13 +1,17 @@
 #pragma once
 // Lossless compression of whole messages, after packing (dense or active-pixel encoded), for links
 // slow enough that bytes cost more than the codec's time. A message is its payload's length, then
-// blocks of at most BlockBytes of payload, each its compressed length and the codec's bytes; an
-// empty payload is an empty message.
+// blocks of at most BlockBytes of the filtered payload, each its compressed length and the codec's
+// bytes; an empty payload is an empty message. The filter replaces every byte but the first
+// FilterStride with its difference from the byte FilterStride before it (modulo 256): RGBA8
+// volume pixels change slowly along a row, so the differences are small, repeat, and compress
+// further, with zstd's entropy stage most of all.
 // Sender and receiver derive the same bound from the payload's capacity, so a compressed message
 // is still a bounded message of known capacity.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace slic
 {
@@ -19,6 +23,13 @@ enum class Compression
   Zstd, // level 1: smaller than LZ4 and slower, for the slowest links
   Auto, // chosen per frame from the measured link and codec (Strategy)
 };
+
+// One RGBA8 pixel, one float: the byte before in the same channel.
+constexpr size_t FilterStride = 4;
+
+// The filter and its inverse; out may not overlap in. Exposed for tests.
+void subtractPrevious(const uint8_t* in, size_t bytes, uint8_t* out);
+void addPrevious(uint8_t* bytes, size_t count);
 
 const char* nameOf(Compression compression);
 // "off", "lz4", "zstd" or "auto"; throws std::invalid_argument for any other name.
@@ -51,6 +62,7 @@ private:
   struct Contexts; // the codec's reusable state (zstd's contexts)
   Compression compression_;
   std::unique_ptr<Contexts> contexts_;
+  std::vector<uint8_t> filtered_; // the payload being compressed, filtered; reused
 };
 
 } // namespace slic

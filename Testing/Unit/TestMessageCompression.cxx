@@ -1,10 +1,15 @@
 // Message compression: every codec gives back the exact payload for payloads of every kind
 // (empty, incompressible, background-heavy packed spans, several blocks), its messages stay within
-// the bound both sides compute, and a damaged message is refused, never read past.
+// the bound both sides compute, and a damaged message is refused, never read past. The filter
+// against its byte-by-byte definition, and smooth pixels compressing further than the codec
+// alone takes them.
 #include "image/MessageCompression.h"
 
 #include <gtest/gtest.h>
+#include <lz4.h>
+#include <zstd.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -110,6 +115,53 @@ TEST(MessageCompression, DamagedMessagesAreRefused)
     std::vector<uint8_t> longer(message.begin(), message.begin() + std::ptrdiff_t(length));
     longer.push_back(0);
     EXPECT_FALSE(compressor.decompress(longer.data(), longer.size(), out.data(), out.size(), &got)) << "trailing";
+  }
+}
+
+TEST(MessageCompression, TheFilterIsEachBytesDifferenceFromTheOneAStrideBefore)
+{
+  std::mt19937 random(19);
+  for (size_t size = 0; size < 40; ++size)
+  {
+    for (const size_t extra : { size_t{ 0 }, size_t{ 4096 } })
+    {
+      const std::vector<uint8_t> payload = randomBytes(size + extra, random);
+      std::vector<uint8_t> filtered(payload.size());
+      subtractPrevious(payload.data(), payload.size(), filtered.data());
+      for (size_t i = 0; i < payload.size(); ++i)
+      {
+        const uint8_t before = i >= FilterStride ? payload[i - FilterStride] : 0;
+        ASSERT_EQ(filtered[i], uint8_t(payload[i] - before)) << "byte " << i << " of " << payload.size();
+      }
+      addPrevious(filtered.data(), filtered.size());
+      ASSERT_EQ(filtered, payload) << payload.size() << " bytes";
+    }
+  }
+}
+
+// RGBA8 pixels that change slowly along a row, as a volume's do: every codec's message is at most
+// three quarters of what the codec alone makes of the same payload.
+TEST(MessageCompression, SmoothPixelsCompressFurtherThanWithTheCodecAlone)
+{
+  std::mt19937 random(23);
+  std::vector<uint8_t> pixels(1 << 20);
+  for (size_t i = 0; i < pixels.size(); ++i)
+  {
+    const double x = double(i / 4) / 97.0 + double(i % 4);
+    pixels[i] = uint8_t(120.0 + 100.0 * std::sin(x) + double(random() % 3));
+  }
+  std::vector<uint8_t> alone(ZSTD_compressBound(pixels.size()));
+  const size_t lz4Alone = size_t(LZ4_compress_default(reinterpret_cast<const char*>(pixels.data()),
+    reinterpret_cast<char*>(alone.data()), int(pixels.size()), int(alone.size())));
+  const size_t zstdAlone = ZSTD_compress(alone.data(), alone.size(), pixels.data(), pixels.size(), 1);
+  for (const Compression codec : { Compression::LZ4, Compression::Zstd })
+  {
+    MessageCompressor compressor(codec);
+    std::vector<uint8_t> message(compressor.capacity(pixels.size()));
+    const size_t length = compressor.compress(pixels.data(), pixels.size(), message.data());
+    const size_t codecAlone = codec == Compression::LZ4 ? lz4Alone : zstdAlone;
+    EXPECT_LE(4 * length, 3 * codecAlone) << nameOf(codec) << ": " << length << " against " << codecAlone;
+    EXPECT_EQ(roundTrip(compressor, pixels), pixels) << nameOf(codec);
   }
 }
 
