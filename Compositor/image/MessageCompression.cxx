@@ -169,29 +169,30 @@ size_t MessageCompressor::compress(const uint8_t* payload, size_t bytes, uint8_t
     std::memcpy(out, payload, bytes);
     return bytes;
   }
-  filtered_.resize(bytes);
-  subtractPrevious(payload, bytes, filtered_.data());
-  payload = filtered_.data();
   writeAt<uint64_t>(out, bytes);
   uint8_t* cursor = out + HeaderBytes;
   for (size_t done = 0; done < bytes; done += BlockBytes)
   {
     const size_t block = std::min(BlockBytes, bytes - done);
+    // Filtered a block at a time, so that the scratch never exceeds one block.
+    filtered_.resize(block);
+    subtractPrevious(payload + done, block, filtered_.data());
+    const uint8_t* filtered = filtered_.data();
     uint8_t* data = cursor + BlockHeaderBytes;
     size_t packed = 0;
     if (compression_ == Compression::LZ4)
     {
       packed = size_t(LZ4_compress_default(
-        reinterpret_cast<const char*>(payload + done), reinterpret_cast<char*>(data), int(block), int(block)));
+        reinterpret_cast<const char*>(filtered), reinterpret_cast<char*>(data), int(block), int(block)));
     }
     else
     {
-      const size_t result = ZSTD_compressCCtx(contexts_->compress, data, block, payload + done, block, ZstdLevel);
+      const size_t result = ZSTD_compressCCtx(contexts_->compress, data, block, filtered, block, ZstdLevel);
       packed = ZSTD_isError(result) ? 0 : result;
     }
     if (packed == 0 || packed >= block)
     {
-      std::memcpy(data, payload + done, block);
+      std::memcpy(data, filtered, block);
       writeAt<uint32_t>(cursor, uint32_t(block) | StoredRaw);
       packed = block;
     }
@@ -263,15 +264,11 @@ bool MessageCompressor::decompress(
     {
       return false;
     }
+    addPrevious(out + done, block);
     cursor = data + packed;
   }
-  if (cursor != end)
-  {
-    return false;
-  }
-  addPrevious(out, length);
   *payload = length;
-  return true;
+  return cursor == end;
 }
 
 } // namespace slic

@@ -1,11 +1,11 @@
 #pragma once
 // Lossless compression of whole messages, after packing (dense or active-pixel encoded), for links
 // slow enough that bytes cost more than the codec's time. A message is its payload's length, then
-// blocks of at most BlockBytes of the filtered payload, each its compressed length and the codec's
-// bytes; an empty payload is an empty message. The filter replaces every byte but the first
-// FilterStride with its difference from the byte FilterStride before it (modulo 256): RGBA8
-// volume pixels change slowly along a row, so the differences are small, repeat, and compress
-// further, with zstd's entropy stage most of all.
+// blocks of at most BlockBytes of payload, each filtered, then its compressed length and the
+// codec's bytes; an empty payload is an empty message. The filter replaces every byte of a block
+// but the first FilterStride with its difference from the byte FilterStride before it (modulo
+// 256): RGBA8 volume pixels change slowly along a row, so the differences are small, repeat, and
+// compress further, with zstd's entropy stage most of all.
 // Sender and receiver derive the same bound from the payload's capacity, so a compressed message
 // is still a bounded message of known capacity.
 #include <cstddef>
