@@ -10,7 +10,7 @@
 // fits one (every row segment of an image up to 65,535 pixels wide), uint32 otherwise: the receiver
 // knows count, so the width needs no flag, and a span's record costs 4 bytes, not 8 (IceT's run
 // lengths are 8). A gap of background between data pixels is left out only where that saves
-// bytes, so a gap no longer than a header travels as pixels.
+// bytes, so a gap whose pixels weigh no more than a header travels as pixels.
 //
 // The same records also carry a range trimmed at its ends: the background before its first and
 // after its last non-background pixel is left out, and everything between travels as one active
