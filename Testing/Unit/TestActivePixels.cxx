@@ -130,11 +130,11 @@ size_t fewestRecordBytes(const ConstImageView& view, const PixelLayout& layout, 
 TEST(ActivePixels, EncodingIsTheFewestBytesTheRecordsAllow)
 {
   std::mt19937 random(13);
+  const int wide[] = { 65535, 65536, 70001 };
   for (const PixelLayout& layout : Layouts)
   {
     for (int trial = 0; trial < 306; ++trial)
     {
-      const int wide[] = { 65535, 65536, 70001 };
       const int width = trial < 300 ? 1 + int(random() % 300) : wide[trial % 3];
       const Image image = randomRuns(layout, width, random);
       const ConstImageView view = image.view();
