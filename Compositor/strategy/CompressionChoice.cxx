@@ -1,11 +1,13 @@
 #include "strategy/CompressionChoice.h"
 
+#include <algorithm>
+
 namespace slic
 {
 namespace
 {
 constexpr Compression Codecs[] = { Compression::Off, Compression::LZ4, Compression::Zstd };
-// A codec replaces the current best only when it is estimated this much faster, so that timing
+// Another codec replaces the one in use only when it is estimated this much faster, so that timing
 // noise does not flip the choice from frame to frame.
 constexpr double Hysteresis = 0.9;
 } // namespace
@@ -19,7 +21,7 @@ Compression CompressionChoice::forNextFrame() const
   // Measure every codec first, and one of them again every RemeasureEvery frames.
   for (const Compression codec : Codecs)
   {
-    if (!measured_[indexOf(codec)].seen)
+    if (measured_[indexOf(codec)].count == 0)
     {
       return codec;
     }
@@ -28,20 +30,42 @@ Compression CompressionChoice::forNextFrame() const
   {
     return Codecs[frames_ % RemeasureEvery];
   }
-  Compression best = Compression::Off;
+  return chosen_;
+}
+
+Compression CompressionChoice::fastestEstimated() const
+{
+  Compression fastest = Compression::Off;
   for (const Compression codec : Codecs)
   {
-    if (estimatedSeconds(codec) < Hysteresis * estimatedSeconds(best))
+    if (estimatedSeconds(codec) < estimatedSeconds(fastest))
     {
-      best = codec;
+      fastest = codec;
     }
   }
-  return best;
+  return fastest;
 }
 
 double CompressionChoice::estimatedSeconds(Compression codec) const
 {
-  return payloadBytes_ * measured_[indexOf(codec)].secondsPerPayload;
+  return payloadBytes_ * measured_[indexOf(codec)].median();
+}
+
+void CompressionChoice::Measured::add(double value)
+{
+  secondsPerPayload[next] = value;
+  next = (next + 1) % Frames;
+  count = std::min(count + 1, Frames);
+}
+
+double CompressionChoice::Measured::median() const
+{
+  const double a = secondsPerPayload[0], b = secondsPerPayload[1], c = secondsPerPayload[2];
+  if (count < 3)
+  {
+    return count == 1 ? a : 0.5 * (a + b);
+  }
+  return std::max(std::min(a, b), std::min(std::max(a, b), c));
 }
 
 void CompressionChoice::learn(Compression used, const FrameSummary& summary)
@@ -57,9 +81,34 @@ void CompressionChoice::learn(Compression used, const FrameSummary& summary)
   const double payload = double(summary.payloadBytesSentTotal);
   const double moving = summary.maxSeconds.exchange + summary.maxSeconds.collect;
   Measured& m = measured_[indexOf(used)];
-  m.seen = true;
-  m.secondsPerPayload = moving / payload;
+  if (used != lastUsed_)
+  {
+    m.restart();
+  }
+  lastUsed_ = used;
+  m.add(moving / payload);
   payloadBytes_ = payload;
+  updateChoice();
+}
+
+// The first choice is the fastest estimate; after it, the hysteresis is against the codec in use.
+// Chosen in a fixed order instead (off, then LZ4, then zstd, each having to beat the one before by
+// 10%), auto took LZ4 on links where zstd was 5% to 10% faster (Benchmarks.md, "Auto's choice").
+void CompressionChoice::updateChoice()
+{
+  for (const Measured& m : measured_)
+  {
+    if (m.count == 0)
+    {
+      return;
+    }
+  }
+  const Compression fastest = fastestEstimated();
+  if (!choiceMade_ || estimatedSeconds(fastest) < Hysteresis * estimatedSeconds(chosen_))
+  {
+    chosen_ = fastest;
+    choiceMade_ = true;
+  }
 }
 
 } // namespace slic

@@ -4,7 +4,8 @@
 // on every rank, it knows what each codec's frames took to move their bytes (the slowest rank's
 // exchange and collect, codec time and every wait included) per payload byte, estimates the next
 // frame's time with each codec as that times the last frame's payload, and takes the smallest, so
-// every rank makes the same choice with no message of its own.
+// every rank makes the same choice with no message of its own. Once chosen, a codec is left only
+// for one estimated 10% faster.
 #include "image/MessageCompression.h"
 #include "strategy/Statistics.h"
 
@@ -28,18 +29,31 @@ public:
   static constexpr int RemeasureEvery = 64;
 
 private:
+  // Seconds per payload byte of a codec's latest frames in a row: a probe starts afresh, so that no
+  // figure outlives a change of link, and the estimate is their median, so that one slow frame of
+  // the codec in use does not make auto leave it for a codec measured only once.
   struct Measured
   {
-    bool seen = false;
-    double secondsPerPayload = 0.0; // moving a frame's messages, per payload byte
+    static constexpr int Frames = 3;
+    std::array<double, Frames> secondsPerPayload{};
+    int count = 0;
+    int next = 0;
+    void restart() { count = next = 0; }
+    void add(double value);
+    double median() const; // of count >= 1 figures
   };
   static int indexOf(Compression codec) { return int(codec); }
   double estimatedSeconds(Compression codec) const;
+  Compression fastestEstimated() const;
+  void updateChoice();
 
   Compression option_;
   std::array<Measured, 3> measured_{}; // Off, LZ4, Zstd
   double payloadBytes_ = 0.0;          // the last frame's, over every rank
   int frames_ = 0;
+  Compression lastUsed_ = Compression::Off;
+  Compression chosen_ = Compression::Off; // once every codec is measured
+  bool choiceMade_ = false;
 };
 
 } // namespace slic

@@ -44,6 +44,15 @@ Link fastLink()
     { Compression::Zstd, frameThatTook(0.015, payload, 500000, 0.005) } };
 }
 
+// A link where the two codecs' frames take `lz4` and `zstd` seconds, and frames without one 84 ms.
+Link linkWhereCodecsTake(double lz4, double zstd)
+{
+  const uint64_t payload = 1000000;
+  return { { Compression::Off, frameThatTook(0.084, payload, payload, 0.0) },
+    { Compression::LZ4, frameThatTook(lz4, payload, 560000, 0.003) },
+    { Compression::Zstd, frameThatTook(zstd, payload, 500000, 0.004) } };
+}
+
 // Runs frames on link from frame to frame `until`, and returns the codec the last one used.
 Compression runOn(CompressionChoice& choice, const Link& link, int& frame, int until)
 {
@@ -97,4 +106,32 @@ TEST(CompressionChoice, MeasuresAgainAndFollowsALinkThatChanges)
   }
   runOn(choice, fastLink(), frame, 2 * CompressionChoice::RemeasureEvery - 1);
   EXPECT_EQ(choice.forNextFrame(), Compression::Off);
+}
+
+// The first choice is the fastest codec, whatever its place in the order of the probes: the
+// hysteresis holds a codec in use, not an order.
+TEST(CompressionChoice, TheFirstChoiceIsTheFastestEvenByLittle)
+{
+  CompressionChoice zstdFaster(Compression::Auto);
+  int frame = 0;
+  EXPECT_EQ(runOn(zstdFaster, linkWhereCodecsTake(0.050, 0.047), frame, 10), Compression::Zstd);
+  CompressionChoice lz4Faster(Compression::Auto);
+  frame = 0;
+  EXPECT_EQ(runOn(lz4Faster, linkWhereCodecsTake(0.047, 0.050), frame, 10), Compression::LZ4);
+}
+
+// Once chosen, a codec stays through one slow frame, and through a slowdown that leaves another
+// codec less than 10% ahead; it is left when its frames stay slower than that.
+TEST(CompressionChoice, ACodecInUseIsLeftOnlyForOneClearlyFaster)
+{
+  CompressionChoice choice(Compression::Auto);
+  int frame = 0;
+  ASSERT_EQ(runOn(choice, linkWhereCodecsTake(0.050, 0.040), frame, 10), Compression::Zstd);
+  EXPECT_EQ(runOn(choice, linkWhereCodecsTake(0.050, 0.060), frame, 11), Compression::Zstd);
+  EXPECT_EQ(runOn(choice, linkWhereCodecsTake(0.050, 0.040), frame, 12), Compression::Zstd);
+  EXPECT_EQ(choice.forNextFrame(), Compression::Zstd) << "after one slow frame";
+  EXPECT_EQ(runOn(choice, linkWhereCodecsTake(0.050, 0.054), frame, 20), Compression::Zstd);
+  EXPECT_EQ(choice.forNextFrame(), Compression::Zstd) << "LZ4 estimated 7% faster";
+  runOn(choice, linkWhereCodecsTake(0.050, 0.060), frame, 23);
+  EXPECT_EQ(choice.forNextFrame(), Compression::LZ4) << "LZ4 estimated 17% faster";
 }
