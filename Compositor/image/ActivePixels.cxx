@@ -13,131 +13,104 @@ namespace
 // Records never count more pixels than a header word holds.
 constexpr size_t LongestRecord = std::numeric_limits<uint32_t>::max();
 
-bool isBackground(const uint8_t* color, size_t colorBytes, const float* depth)
+// Fast path for detail::stretch() and detail::backgroundBefore(): pixels tested as whole words,
+// four a branch. Depth 1 is tested as its bits, which no other float has.
+constexpr uint32_t FarDepthBits = 0x3f800000;
+
+template <size_t PixelBytes, bool WithDepth>
+bool isClear(const uint8_t* color, const float* depth, size_t i)
 {
-  static constexpr uint8_t Zero[16] = {};
-  return std::memcmp(color, Zero, colorBytes) == 0 && (!depth || *depth == 1.0f);
+  using Word = std::conditional_t<PixelBytes == 4, uint32_t, uint64_t>;
+  Word words[PixelBytes / sizeof(Word)];
+  std::memcpy(words, color + i * PixelBytes, PixelBytes);
+  Word any = 0;
+  for (const Word word : words)
+  {
+    any |= word;
+  }
+  if constexpr (WithDepth)
+  {
+    uint32_t depthBits;
+    std::memcpy(&depthBits, depth + i, sizeof(depthBits));
+    return (any == 0) & (depthBits == FarDepthBits);
+  }
+  return any == 0;
 }
 
-// Pixels from start that are (or are not, per background) background, up to limit.
-size_t stretch(const uint8_t* color, const float* depth, size_t start, size_t limit, size_t colorBytes,
-  bool background)
+// Without branches between the four tests, so that a clear stretch costs one branch per four pixels.
+template <size_t PixelBytes, bool WithDepth>
+bool fourClear(const uint8_t* color, const float* depth, size_t first)
+{
+  return isClear<PixelBytes, WithDepth>(color, depth, first) & isClear<PixelBytes, WithDepth>(color, depth, first + 1) &
+    isClear<PixelBytes, WithDepth>(color, depth, first + 2) & isClear<PixelBytes, WithDepth>(color, depth, first + 3);
+}
+
+template <size_t PixelBytes, bool WithDepth>
+bool noneOfFourClear(const uint8_t* color, const float* depth, size_t first)
+{
+  return !isClear<PixelBytes, WithDepth>(color, depth, first) & !isClear<PixelBytes, WithDepth>(color, depth, first + 1) &
+    !isClear<PixelBytes, WithDepth>(color, depth, first + 2) & !isClear<PixelBytes, WithDepth>(color, depth, first + 3);
+}
+
+template <size_t PixelBytes, bool WithDepth>
+size_t clearRun(const uint8_t* color, const float* depth, size_t start, size_t limit)
 {
   size_t end = start;
-  while (end < limit && isBackground(color + end * colorBytes, colorBytes, depth ? depth + end : nullptr) == background)
+  for (; end + 4 <= limit && fourClear<PixelBytes, WithDepth>(color, depth, end); end += 4)
+  {
+  }
+  while (end < limit && isClear<PixelBytes, WithDepth>(color, depth, end))
   {
     ++end;
   }
   return end - start;
 }
 
-// Pixels before end that are background, back to start.
-size_t backgroundBefore(const uint8_t* color, const float* depth, size_t start, size_t end, size_t colorBytes)
+template <size_t PixelBytes, bool WithDepth>
+size_t unclearRun(const uint8_t* color, const float* depth, size_t start, size_t limit)
 {
-  size_t first = end;
-  while (first > start && isBackground(color + (first - 1) * colorBytes, colorBytes, depth ? depth + first - 1 : nullptr))
+  size_t end = start;
+  for (; end + 4 <= limit && noneOfFourClear<PixelBytes, WithDepth>(color, depth, end); end += 4)
   {
-    --first;
   }
-  return end - first;
-}
-
-// Fast path for stretch() and backgroundBefore() over background in over mode: pixels as whole
-// words, four at a time, so that a background stretch costs one test per four pixels.
-template <size_t PixelBytes>
-bool isClear(const uint8_t* pixel)
-{
-  using Word = std::conditional_t<PixelBytes == 4, uint32_t, uint64_t>;
-  Word words[PixelBytes / sizeof(Word)];
-  std::memcpy(words, pixel, PixelBytes);
-  Word any = 0;
-  for (const Word word : words)
+  while (end < limit && !isClear<PixelBytes, WithDepth>(color, depth, end))
   {
-    any |= word;
+    ++end;
   }
-  return any == 0;
+  return end - start;
 }
 
-// Without branches between the four tests, so that a clear stretch costs one branch per four pixels.
-template <size_t PixelBytes>
-bool fourClear(const uint8_t* first)
-{
-  return isClear<PixelBytes>(first) & isClear<PixelBytes>(first + PixelBytes) &
-    isClear<PixelBytes>(first + 2 * PixelBytes) & isClear<PixelBytes>(first + 3 * PixelBytes);
-}
-
-template <size_t PixelBytes>
-size_t trailingClear(const uint8_t* color, size_t count)
+template <size_t PixelBytes, bool WithDepth>
+size_t trailingClear(const uint8_t* color, const float* depth, size_t count)
 {
   size_t n = 0;
-  for (; n + 4 <= count; n += 4)
+  for (; n + 4 <= count && fourClear<PixelBytes, WithDepth>(color, depth, count - n - 4); n += 4)
   {
-    const uint8_t* four = color + (count - n - 4) * PixelBytes;
-    if (!fourClear<PixelBytes>(four))
-    {
-      break;
-    }
   }
-  while (n < count && isClear<PixelBytes>(color + (count - n - 1) * PixelBytes))
+  while (n < count && isClear<PixelBytes, WithDepth>(color, depth, count - n - 1))
   {
     ++n;
   }
   return n;
 }
 
-// Fast path for stretch() in over mode, both ways: whole-word tests, one branch per four pixels.
-template <size_t PixelBytes>
-size_t clearRun(const uint8_t* color, size_t start, size_t limit)
-{
-  size_t end = start;
-  for (; end + 4 <= limit && fourClear<PixelBytes>(color + end * PixelBytes); end += 4)
-  {
-  }
-  while (end < limit && isClear<PixelBytes>(color + end * PixelBytes))
-  {
-    ++end;
-  }
-  return end - start;
-}
-
-template <size_t PixelBytes>
-bool noneOfFourClear(const uint8_t* first)
-{
-  return !isClear<PixelBytes>(first) & !isClear<PixelBytes>(first + PixelBytes) &
-    !isClear<PixelBytes>(first + 2 * PixelBytes) & !isClear<PixelBytes>(first + 3 * PixelBytes);
-}
-
-template <size_t PixelBytes>
-size_t unclearRun(const uint8_t* color, size_t start, size_t limit)
-{
-  size_t end = start;
-  for (; end + 4 <= limit && noneOfFourClear<PixelBytes>(color + end * PixelBytes); end += 4)
-  {
-  }
-  while (end < limit && !isClear<PixelBytes>(color + end * PixelBytes))
-  {
-    ++end;
-  }
-  return end - start;
-}
-
 // The background (backgroundRun) or non-background (dataRun) pixels from start, up to limit.
 size_t backgroundRun(const uint8_t* color, const float* depth, size_t start, size_t limit, const PixelLayout& layout)
 {
-  if (!depth)
+  if (layout.colorBytes() == 4)
   {
-    return layout.colorBytes() == 4 ? clearRun<4>(color, start, limit) : clearRun<16>(color, start, limit);
+    return depth ? clearRun<4, true>(color, depth, start, limit) : clearRun<4, false>(color, depth, start, limit);
   }
-  return stretch(color, depth, start, limit, layout.colorBytes(), true);
+  return depth ? clearRun<16, true>(color, depth, start, limit) : clearRun<16, false>(color, depth, start, limit);
 }
 
 size_t dataRun(const uint8_t* color, const float* depth, size_t start, size_t limit, const PixelLayout& layout)
 {
-  if (!depth)
+  if (layout.colorBytes() == 4)
   {
-    return layout.colorBytes() == 4 ? unclearRun<4>(color, start, limit) : unclearRun<16>(color, start, limit);
+    return depth ? unclearRun<4, true>(color, depth, start, limit) : unclearRun<4, false>(color, depth, start, limit);
   }
-  return stretch(color, depth, start, limit, layout.colorBytes(), false);
+  return depth ? unclearRun<16, true>(color, depth, start, limit) : unclearRun<16, false>(color, depth, start, limit);
 }
 
 // The longest background gap between data pixels that costs no more bytes sent as pixels than as
@@ -185,11 +158,12 @@ size_t leadingBackground(const uint8_t* color, const float* depth, size_t count,
 
 size_t trailingBackground(const uint8_t* color, const float* depth, size_t count, const PixelLayout& layout)
 {
-  if (!layout.hasDepth())
+  depth = layout.hasDepth() ? depth : nullptr;
+  if (layout.colorBytes() == 4)
   {
-    return layout.colorBytes() == 4 ? trailingClear<4>(color, count) : trailingClear<16>(color, count);
+    return depth ? trailingClear<4, true>(color, depth, count) : trailingClear<4, false>(color, depth, count);
   }
-  return backgroundBefore(color, depth, 0, count, layout.colorBytes());
+  return depth ? trailingClear<16, true>(color, depth, count) : trailingClear<16, false>(color, depth, count);
 }
 
 size_t activePixelCapacity(size_t pixels, const PixelLayout& layout)
@@ -254,6 +228,36 @@ uint8_t* encodeTrimmedEnds(const uint8_t* color, const float* depth, size_t coun
   out = writeRecord(out, headerBytes, lead, color, depthOrNull, lead, count - lead - tail, colorBytes);
   return tail > 0 ? writeRecord(out, headerBytes, tail, color, depthOrNull, count, 0, colorBytes) : out;
 }
+
+namespace detail
+{
+bool isBackground(const uint8_t* color, const float* depth, size_t i, const PixelLayout& layout)
+{
+  static constexpr uint8_t Zero[16] = {};
+  return std::memcmp(color + i * layout.colorBytes(), Zero, layout.colorBytes()) == 0 && (!depth || depth[i] == 1.0f);
+}
+
+size_t stretch(const uint8_t* color, const float* depth, size_t start, size_t limit, const PixelLayout& layout,
+  bool background)
+{
+  size_t end = start;
+  while (end < limit && isBackground(color, depth, end, layout) == background)
+  {
+    ++end;
+  }
+  return end - start;
+}
+
+size_t backgroundBefore(const uint8_t* color, const float* depth, size_t start, size_t end, const PixelLayout& layout)
+{
+  size_t first = end;
+  while (first > start && isBackground(color, depth, first - 1, layout))
+  {
+    --first;
+  }
+  return end - first;
+}
+} // namespace detail
 
 const uint8_t* skipActivePixels(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout)
 {

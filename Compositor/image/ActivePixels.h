@@ -54,6 +54,15 @@ inline size_t recordHeaderBytes(size_t count)
 
 namespace detail
 {
+// The readable algorithm that the encoder's word-wise scans replace, one pixel at a time (the unit
+// tests hold the scans to it): whether pixel i is background; the pixels from start up to limit
+// that are (or, with background false, are not) background; the background pixels before end,
+// back to start. depth is null in over mode.
+bool isBackground(const uint8_t* color, const float* depth, size_t i, const PixelLayout& layout);
+size_t stretch(const uint8_t* color, const float* depth, size_t start, size_t limit, const PixelLayout& layout,
+  bool background);
+size_t backgroundBefore(const uint8_t* color, const float* depth, size_t start, size_t end, const PixelLayout& layout);
+
 template <typename Count, typename Visit>
 const uint8_t* forEachRecord(const uint8_t* in, const uint8_t* end, size_t count, const PixelLayout& layout,
   Visit&& visit)

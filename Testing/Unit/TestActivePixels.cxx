@@ -39,11 +39,15 @@ Image randomRuns(const PixelLayout& layout, int width, std::mt19937& random)
     const int run = 1 + int(random() % unsigned(longest));
     for (int i = x; i < std::min(width, x + run) && active; ++i)
     {
-      uint8_t* pixel = view.colorAt(i, 0);
-      pixel[random() % layout.colorBytes()] = uint8_t(1 + random() % 200);
+      // In z-buffer mode data is also a colourless pixel nearer than far, or a coloured one at far.
+      const bool colorless = layout.hasDepth() && random() % 4 == 0;
+      if (!colorless)
+      {
+        view.colorAt(i, 0)[random() % layout.colorBytes()] = uint8_t(1 + random() % 200);
+      }
       if (layout.hasDepth())
       {
-        view.depth[i] = random() % 3 ? float(random() % 1000) / 1000.0f : 1.0f;
+        view.depth[i] = colorless || random() % 3 ? float(random() % 1000) / 1000.0f : 1.0f;
       }
     }
     x += run;
@@ -248,6 +252,9 @@ TEST(Background, LeadingAndTrailingCountsMatchPixelByPixel)
       const float* depth = layout.hasDepth() ? view.depth : nullptr;
       ASSERT_EQ(leadingBackground(view.color, depth, size_t(width), layout), lead) << "width " << width;
       ASSERT_EQ(trailingBackground(view.color, depth, size_t(width), layout), trail) << "width " << width;
+      // The readable loops that the word-wise scans replace.
+      ASSERT_EQ(detail::stretch(view.color, depth, 0, size_t(width), layout, true), lead);
+      ASSERT_EQ(detail::backgroundBefore(view.color, depth, 0, size_t(width), layout), trail);
     }
   }
 }
