@@ -41,15 +41,19 @@ bool isClear(const uint8_t* color, const float* depth, size_t i)
 template <size_t PixelBytes, bool WithDepth>
 bool fourClear(const uint8_t* color, const float* depth, size_t first)
 {
-  return isClear<PixelBytes, WithDepth>(color, depth, first) & isClear<PixelBytes, WithDepth>(color, depth, first + 1) &
-    isClear<PixelBytes, WithDepth>(color, depth, first + 2) & isClear<PixelBytes, WithDepth>(color, depth, first + 3);
+  return isClear<PixelBytes, WithDepth>(color, depth, first) &
+    isClear<PixelBytes, WithDepth>(color, depth, first + 1) &
+    isClear<PixelBytes, WithDepth>(color, depth, first + 2) &
+    isClear<PixelBytes, WithDepth>(color, depth, first + 3);
 }
 
 template <size_t PixelBytes, bool WithDepth>
 bool noneOfFourClear(const uint8_t* color, const float* depth, size_t first)
 {
-  return !isClear<PixelBytes, WithDepth>(color, depth, first) & !isClear<PixelBytes, WithDepth>(color, depth, first + 1) &
-    !isClear<PixelBytes, WithDepth>(color, depth, first + 2) & !isClear<PixelBytes, WithDepth>(color, depth, first + 3);
+  return !isClear<PixelBytes, WithDepth>(color, depth, first) &
+    !isClear<PixelBytes, WithDepth>(color, depth, first + 1) &
+    !isClear<PixelBytes, WithDepth>(color, depth, first + 2) &
+    !isClear<PixelBytes, WithDepth>(color, depth, first + 3);
 }
 
 template <size_t PixelBytes, bool WithDepth>

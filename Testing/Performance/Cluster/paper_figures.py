@@ -23,11 +23,11 @@ algorithm at the largest node count: measured, model, floor and their ratios), O
   active-pixel bytes into the host over the link's rate), against icet-tree and the fastest
   other algorithm, and its image against uncompressed SLIC's; then 32 nodes' time over 4 nodes'.
 
-SLIC's default here is the library's dense spans with the compositers' host-aware rule and
-compression auto (slic+auto); the compositers and the SLIC views also trim the spans' background
-ends, which under auto on the emulated link changed the frame by 3% (Benchmarks.md, "Trimmed span
-ends"), and the paper's figures are of untrimmed dense SLIC. Labels are slic-bench's: the
-algorithm, then +rle or +trim, then +clip, then the codec.
+SLIC's default here is the compositers' and the SLIC views': dense spans with their background
+ends trimmed, footprints clipped to what each rank drew, the host-aware rule and compression auto
+(slic+trim+clip+auto). Figures 7 and 8 and the compression figure are of the paper's forms,
+untrimmed and unclipped, with SLIC's default beside them in the compression figure. Labels are
+slic-bench's: the algorithm, then +rle or +trim, then +clip, then the codec.
 """
 import collections
 import csv
@@ -73,7 +73,12 @@ def plot_spans(out, slic):
     plot(os.path.join(out, "figure12.png"), total, "spans", f"Figure 12: spans in total, {views} views", logy=False)
 
 
-SLIC_DEFAULT = "slic+auto"
+SLIC_DEFAULT = "slic+trim+clip+auto"
+
+
+def papers_form(name):
+    """The paper's algorithms as it states them: SLIC neither trimmed nor clipped."""
+    return "+trim" not in name and "+clip" not in name
 
 
 def label(row):
@@ -131,7 +136,7 @@ def plot(path, series, ylabel, title, logy=True, styles=None):
 def main(out):
     rows = load(out)
     times = means(rows, lambda r: float(r["time_s"]))
-    uncompressed = {k: v for k, v in times.items() if "+auto" not in k[0]}
+    uncompressed = {k: v for k, v in times.items() if "+auto" not in k[0] and papers_form(k[0])}
     plot(os.path.join(out, "figure7.png"), {k: v for k, v in uncompressed.items() if "+rle" not in k[0]},
          "frame time (s)", "Figure 7: compositing time, dense")
     plot(os.path.join(out, "figure8.png"), {k: v for k, v in uncompressed.items() if "+rle" in k[0] or k[0] == "slic"},
@@ -142,7 +147,8 @@ def main(out):
     write_crossover(out, times)
     write_goals(os.path.join(out, "goals.md"), rows, times)
     policy = "host-aware" if any(r["policy"] == "host-aware" for r in rows) else "paper"  # one, if both ran
-    slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == policy]
+    slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == policy
+            and papers_form(label(r))]
     plot(os.path.join(out, "figure10.png"), means(slic, lambda r: 1e3 * float(r["schedule_s"])),
          "schedule time (ms)", "Figure 10: SLIC's schedule time, slowest rank", logy=False)
     plot_spans(out, slic)
@@ -206,8 +212,11 @@ def plot_model(path, times, models):
 
 def plot_compression(path, times):
     """Our strategies with compression off (solid) and auto (dashed), beside IceT's fastest."""
-    algorithms = sorted({name.replace("+auto", "") for name, _ in times if ours(name)})
-    series = {key: per for key, per in times.items() if ours(key[0])}
+    def shown(name):
+        return ours(name) and (papers_form(name) or name.replace("+auto", "") == SLIC_DEFAULT.replace("+auto", ""))
+
+    algorithms = sorted({name.replace("+auto", "") for name, _ in times if shown(name)})
+    series = {key: per for key, per in times.items() if shown(key[0])}
     for size in {s for _, s in times}:
         fastest = fastest_icet(times, size)
         if fastest:
