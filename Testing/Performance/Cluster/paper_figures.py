@@ -347,7 +347,7 @@ def write_crossover(out, times):
     axis.set_yticks(sizes, [f"{s}x{s}" for s in sizes])
     axis.set_xlabel("nodes")
     axis.set_ylabel("image size")
-    axis.set_title(f"Figure 14: the cross-over line, {SLIC_DEFAULT} against every other algorithm")
+    axis.set_title(f"Figure 14: the cross-over line,\n{SLIC_DEFAULT} against every other algorithm")
     axis.grid(True, alpha=0.3)
     axis.legend(fontsize=7)
     figure.tight_layout()
