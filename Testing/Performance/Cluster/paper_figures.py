@@ -211,7 +211,8 @@ def plot_model(path, times, models):
 
 
 def plot_compression(path, times):
-    """Our strategies with compression off (solid) and auto (dashed), beside IceT's fastest."""
+    """Our strategies in the paper's forms and SLIC's default, with compression off (solid) and auto
+    (dashed), beside IceT's fastest."""
     def shown(name):
         return ours(name) and (papers_form(name) or name.replace("+auto", "") == SLIC_DEFAULT.replace("+auto", ""))
 

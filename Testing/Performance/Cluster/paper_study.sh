@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The paper's study on the emulated 100 Mbit/s cluster (netemu, beside this script): SLIC, direct
 # send and binary swap, each with and without active-pixel encoding and with compression off and
-# auto, SLIC also with trimmed span ends and clipped footprints, and IceT's strategies, for several node counts and image sizes. Writes one CSV per (nodes,
-# size) under OUT, another of each rank's phases (Figure 13), and the figures (paper_figures.py). Root only (network namespaces). Progress is printed as it goes, a line per
-# view. First, outside the network, it counts the spans of every (nodes, size) over 120 views for
-# Figures 11 and 12 (slic-schedule-bench; spans-n*-s*.csv).
+# auto, SLIC also with trimmed span ends and clipped footprints, and IceT's strategies, for several
+# node counts and image sizes. Writes one CSV per (nodes, size) under OUT, another of each rank's
+# phases (Figure 13), and the figures (paper_figures.py). Root only (network namespaces). Progress
+# is printed as it goes, a line per view. First, outside the network, it counts the spans of every
+# (nodes, size) over 120 views for Figures 11 and 12 (slic-schedule-bench; spans-n*-s*.csv).
 #
 #   paper_study.sh BUILD OUT [--quick] [--nodes "N ..."] [--sizes "S ..."] [--views V] [--frames F]
 #
@@ -115,8 +116,9 @@ for n in "${nodes[@]}"; do
     # --trim and --clip-drawn add SLIC's default of the compositers and views (slic+trim+clip) to
     # the paper's dense and encoded SLIC.
     "$netemu" run "$n" -- "$build/bin/slic-bench" "${scene_options[@]}" --algorithm "$algorithms" --rle both \
-      --trim both --clip-drawn both --compression off,auto --size "${size}x${size}" --views "$views" --frames "$frames" --format rgba8 \
-      --csv "$out/paper-n$n-s$size.csv" --rank-csv "$out/ranks-n$n-s$size.csv" | tee "$out/paper-n$n-s$size.log" | report_views "$n nodes, ${size}x${size}"
+      --trim both --clip-drawn both --compression off,auto --size "${size}x${size}" --views "$views" \
+      --frames "$frames" --format rgba8 --csv "$out/paper-n$n-s$size.csv" --rank-csv "$out/ranks-n$n-s$size.csv" \
+      | tee "$out/paper-n$n-s$size.log" | report_views "$n nodes, ${size}x${size}"
     sed -n '/means over views/,$p' "$out/paper-n$n-s$size.log" | sed 's/^/[paper]   /'
     rm -rf "$cache_root/n$n-s$size"
   done
