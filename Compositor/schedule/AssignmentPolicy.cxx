@@ -81,8 +81,28 @@ void AssignmentPolicy::assignSpans(Schedule& schedule, size_t first) const
   };
   if (rule_ == AssignmentRule::HostAware)
   {
-    assignEach([this](const Span& span, const int32_t* cover)
-      { return span.coverCount == 1 ? cover[0] : hostAwareChoice(span, cover); });
+    // Fast path for hostAwareChoice: the covers are sorted, so the scan for the host stops at the
+    // first cover not below it (at once when the host is rank 0, as it nearly always is), and k = 1
+    // needs no test of its own: its owner is the host or not. With std::find and that test, the
+    // rule took a fifth of the host's schedule (Benchmarks.md, "Schedule computation").
+    assignEach([this](const Span& span, const int32_t* cover) {
+      const int32_t* const end = cover + span.coverCount;
+      const int32_t* host = cover;
+      while (host != end && *host < host_)
+      {
+        ++host;
+      }
+      if (host == end || *host != host_)
+      {
+        return cover[paperIndex(span, span.coverCount)];
+      }
+      if (span.coverCount <= 2)
+      {
+        return host_;
+      }
+      const uint64_t index = paperIndex(span, span.coverCount - 1);
+      return cover[index + (index >= uint64_t(host - cover) ? 1 : 0)];
+    });
   }
   else
   {

@@ -56,7 +56,8 @@ const char* usage()
          "                  [--csv PATH] [--frame-csv PATH] [--rank-csv PATH] [--png-dir DIR]\n"
          "                  [--image-cache DIR [--prerender]]\n"
          "       slic-schedule-bench [--blocks B] [--size WxH] [--views N] [--margin M] [--scene boxes|ct|mri]\n"
-         "                           [--data DIR] [--csv PATH] [--picture PNG] [--sweep fast|readable]\n";
+         "                           [--data DIR] [--csv PATH] [--picture PNG] [--sweep fast|readable]\n"
+         "                           [--policy paper|host-aware]\n";
 }
 
 std::string volumePath(const BenchOptions& options)

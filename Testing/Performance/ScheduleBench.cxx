@@ -1,8 +1,9 @@
 // slic-schedule-bench: the time one rank takes to compute its SLIC schedule (footprints, spans,
-// assignment), for every rank of a simulated decomposition, without MPI traffic. Single process,
-// so that the figure is the computation alone. The decomposition is the boxes' cube, or a volume
-// scene's k-d blocks seen by slic-bench's own cameras; a schedule needs only that geometry, so the
-// volume is never rendered and no X display is needed (the paper's Figures 11 and 12 at 120 views).
+// assignment by --policy's rule: host-aware, as in slic-bench, unless it says paper), for every
+// rank of a simulated decomposition, without MPI traffic. Single process, so that the figure is
+// the computation alone. The decomposition is the boxes' cube, or a volume scene's k-d blocks seen
+// by slic-bench's own cameras; a schedule needs only that geometry, so the volume is never
+// rendered and no X display is needed (the paper's Figures 11 and 12 at 120 views).
 #include "BenchOptions.h"
 #include "LowerBounds.h"
 #include "SchedulePicture.h"
@@ -33,11 +34,22 @@ double median(std::vector<double> values)
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// The rule --policy names, aware of rank 0 as the host (slic-bench's default: host-aware).
+bool policyOf(const BenchOptions& options, AssignmentPolicy& policy, std::string& error)
+{
+  if (options.policies.size() != 1)
+  {
+    error = "--policy takes one rule here (paper or host-aware): each run times one";
+    return false;
+  }
+  policy = options.policies[0] == "paper" ? AssignmentPolicy::paper() : AssignmentPolicy::hostAware(0);
+  return true;
+}
+
 // The fastest of a few repetitions: the schedule's own cost, not the machine's noise.
 double secondsToSchedule(FrameScheduler& scheduler, const std::vector<Box>& bounds, const ViewGeometry& view, int rank,
-  bool wholeFrame)
+  bool wholeFrame, const AssignmentPolicy& policy)
 {
-  const AssignmentPolicy policy = AssignmentPolicy::paper();
   double best = 1e30;
   for (int repeat = 0; repeat < 5; ++repeat)
   {
@@ -143,8 +155,11 @@ int main(int argc, char** argv)
     std::fprintf(help ? stdout : stderr, "%s%s", message.c_str(), usage());
     return help ? 0 : 2;
   }
+  AssignmentPolicy policy = AssignmentPolicy::paper();
   SceneGeometry geometry;
-  std::FILE* csv = openGeometry(options, geometry, error) ? openCsv(options.csvPath, error) : nullptr;
+  std::FILE* csv = policyOf(options, policy, error) && openGeometry(options, geometry, error)
+    ? openCsv(options.csvPath, error)
+    : nullptr;
   if (!error.empty())
   {
     std::fprintf(stderr, "slic-schedule-bench: error: %s\n", error.c_str());
@@ -161,13 +176,13 @@ int main(int argc, char** argv)
     double worst = 0.0, sum = 0.0, mostSpans = 0.0;
     for (int rank = 1; rank < options.blocks; ++rank)
     {
-      const double seconds = secondsToSchedule(scheduler, bounds, view, rank, false);
+      const double seconds = secondsToSchedule(scheduler, bounds, view, rank, false, policy);
       perRank[rank].push_back(seconds);
       worst = std::max(worst, seconds);
       sum += seconds;
       mostSpans = std::max(mostSpans, double(scheduler.schedule().spans.size()));
     }
-    hostTimes.push_back(secondsToSchedule(scheduler, bounds, view, 0, true));
+    hostTimes.push_back(secondsToSchedule(scheduler, bounds, view, 0, true, policy));
     if (v == 0 && !options.picturePath.empty() && !writePicture(scheduler, options))
     {
       return 2;
@@ -195,8 +210,8 @@ int main(int argc, char** argv)
   {
     worstMedian = std::max(worstMedian, median(perRank[rank]));
   }
-  std::printf("\n%d blocks (%s), %dx%d, %d views (medians over views):\n", options.blocks, options.scene.c_str(),
-    options.width, options.height, options.views);
+  std::printf("\n%d blocks (%s), %dx%d, %d views, %s rule (medians over views):\n", options.blocks,
+    options.scene.c_str(), options.width, options.height, options.views, options.policies[0].c_str());
   std::printf("  host (builds every span):          %.3f ms\n", 1e3 * median(hostTimes));
   std::printf("  slowest non-host rank, its median: %.3f ms\n", 1e3 * worstMedian);
   std::printf("  mean non-host rank:                %.3f ms\n", 1e3 * median(meanRankTimes));

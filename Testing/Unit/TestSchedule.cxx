@@ -107,6 +107,54 @@ TEST(Schedule, PaperRuleMatchesItsFormulaForEveryCoverCountAndKey)
   }
 }
 
+// assignSpans, the rules' fast path over a schedule, against assign() span by span (the owner for
+// k = 1): random sorted cover sets of 1 to 12 ranks out of 16, with and without the host, for a
+// host at either end of the ranks and inside them, at pixel keys and at keys that wrap.
+TEST(Schedule, AssignSpansEqualsAssignSpanBySpan)
+{
+  std::mt19937_64 random(11);
+  std::uniform_int_distribution<int32_t> anyInt(std::numeric_limits<int32_t>::min(),
+    std::numeric_limits<int32_t>::max());
+  std::uniform_int_distribution<int32_t> pixel(0, 1 << 12);
+  const int32_t ranks = 16;
+  std::vector<int32_t> all(ranks);
+  for (int32_t rank = 0; rank < ranks; ++rank)
+  {
+    all[size_t(rank)] = rank;
+  }
+  for (const int32_t host : { 0, 7, ranks - 1 })
+  {
+    Schedule schedule;
+    int hostCovers = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+      Span span;
+      span.coverCount = 1 + uint32_t(i % 12);
+      span.x0 = i % 5 == 0 ? anyInt(random) : pixel(random);
+      span.y = i % 5 == 0 ? anyInt(random) : pixel(random);
+      span.coverBegin = uint32_t(schedule.coverRanks.size());
+      std::shuffle(all.begin(), all.end(), random);
+      std::vector<int32_t> cover(all.begin(), all.begin() + span.coverCount);
+      std::sort(cover.begin(), cover.end());
+      hostCovers += std::binary_search(cover.begin(), cover.end(), host);
+      schedule.coverRanks.insert(schedule.coverRanks.end(), cover.begin(), cover.end());
+      schedule.spans.push_back(span);
+    }
+    ASSERT_GT(hostCovers, 1000); // the host's branch is exercised at every k
+    for (const AssignmentPolicy& policy : { AssignmentPolicy::paper(), AssignmentPolicy::hostAware(host) })
+    {
+      policy.assignSpans(schedule, 0);
+      for (const Span& span : schedule.spans)
+      {
+        const int32_t* cover = schedule.cover(span);
+        const int32_t expected = span.coverCount == 1 ? cover[0] : policy.assign(span, cover);
+        ASSERT_EQ(span.compositor, expected) << "host " << host << ", k = " << span.coverCount << ", x0 "
+                                             << span.x0 << ", y " << span.y;
+      }
+    }
+  }
+}
+
 TEST(Schedule, FootprintsAndSpansEqualBruteForceCoverageOnTenThousandRandomCases)
 {
   RandomCaseGenerator generator(20031020);
