@@ -201,7 +201,7 @@ void SLICStrategy::computeSchedule(const PreparedFrame& frame)
   const int me = communicator().rank();
   const ViewGeometry view{ d.width, d.height, d.viewProjection, d.marginPixels };
   const AssignmentPolicy policy(options_.assignment, d.hostRank);
-  codec_ = RangeCodec(frame.layout, spanEncoding(options_));
+  codec_ = RangeCodec(frame.layout, spanEncoding(options_, frameCompression()));
   if (compressor_.compression() != frameCompression())
   {
     compressor_ = MessageCompressor(frameCompression());

@@ -23,8 +23,8 @@ struct StrategyOptions
   AssignmentRule assignment = AssignmentRule::HostAware;
   bool activePixels = false; // send only non-background pixels (run-length encoded)
   // slic, dense spans: leave out the background at each span's two ends, found by scanning in
-  // from them, so that a footprint's empty margins stay home at almost no cost. Off is the
-  // paper's dense spans.
+  // from them, so that a footprint's empty margins stay home at almost no cost. Only in frames
+  // that go uncompressed (spanEncoding). Off is the paper's dense spans.
   bool trimSpanEnds = false;
   int radixK = 8;            // radix-k's largest round; at least 2
   // Count the non-background pixels of each rank's image outside its footprint (slic), which
@@ -46,14 +46,19 @@ struct StrategyOptions
   Compression compression = Compression::Off;
 };
 
-// How slic's spans travel under these options: encoding wins over trimming.
-inline RangeEncoding spanEncoding(const StrategyOptions& options)
+// How slic's spans travel under these options in a frame that frameCompression compresses:
+// encoding wins over trimming, and a compressed frame's spans are not trimmed. The codec squeezes
+// the background at a span's ends to a few bytes, while the records' headers compress worse
+// than those zeros: trimmed, compressed frames sent more and took longer (Benchmarks.md,
+// "Trimmed ends under compression").
+inline RangeEncoding spanEncoding(const StrategyOptions& options, Compression frameCompression)
 {
   if (options.activePixels)
   {
     return RangeEncoding::ActivePixels;
   }
-  return options.trimSpanEnds ? RangeEncoding::TrimmedEnds : RangeEncoding::Dense;
+  const bool trim = options.trimSpanEnds && frameCompression == Compression::Off;
+  return trim ? RangeEncoding::TrimmedEnds : RangeEncoding::Dense;
 }
 
 class Strategy

@@ -16,7 +16,7 @@ struct StrategyConfig
   {
     std::string text = name;
     text += options.activePixels ? "+rle" : "";
-    text += spanEncoding(options) == RangeEncoding::TrimmedEnds ? "+trim" : "";
+    text += spanEncoding(options, Compression::Off) == RangeEncoding::TrimmedEnds ? "+trim" : ""; // the option
     text += name == "slic" && options.assignment == AssignmentRule::Paper ? "+paper" : "";
     text += options.clipToDrawnRegion ? "+clip" : "";
     text += options.checkFootprints ? "+footprint-check" : "";

@@ -213,6 +213,35 @@ TEST(SLICTraffic, TrimmedEndsLeaveTheClearedColumnsOut)
   }
 }
 
+// A compressed frame's spans travel dense even with trimming on (spanEncoding): before the codec,
+// the payload is the dense prediction to the byte, and its images are the trimmed frames'.
+TEST(SLICTraffic, CompressedFramesAreNotTrimmed)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  StrategyOptions trimmedOptions;
+  trimmedOptions.trimSpanEnds = true;
+  StrategyOptions compressedOptions = trimmedOptions;
+  compressedOptions.compression = Compression::LZ4;
+  SLICStrategy trimmed(comm, trimmedOptions), compressed(comm, compressedOptions);
+  for (int view = 0; view < 5; ++view)
+  {
+    SceneFrame scene(comm, 187, 151 + view, PixelFormat::RGBA8, view, 0, 0);
+    Image trimmedResult = scene.result;
+    trimmed.composite(scene.frame, scene.local.view(), trimmedResult.view());
+    compressed.composite(scene.frame, scene.local.view(), scene.result.view());
+    if (comm.rank() != 0 || comm.size() < 2)
+    {
+      continue;
+    }
+    const Traffic dense = predictFromSchedule(compressed.schedule(), 0, 4);
+    ASSERT_GT(dense.transfers, 0u) << scene.describe();
+    EXPECT_EQ(compressed.summary().payloadBytesSentTotal, dense.sent) << scene.describe();
+    EXPECT_NE(trimmed.summary().payloadBytesSentTotal, dense.sent) << "the trimmed frame must differ to prove it";
+    EXPECT_EQ(std::memcmp(trimmedResult.view().color, scene.result.view().color, trimmedResult.view().colorBytes), 0)
+      << scene.describe();
+  }
+}
+
 // The schedule is kept from frame to frame only while its inputs are the same: frames that change
 // one input at a time, through one strategy, each give what a fresh strategy gives.
 TEST(SLICTraffic, AKeptScheduleIsUsedOnlyForTheSameInputs)

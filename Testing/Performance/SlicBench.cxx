@@ -166,7 +166,8 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
     m.maxAbsError, bytesReceived.c_str(), messagesReceived.c_str(), blended.c_str(),
     (unsigned long long)m.resultChecksum, config.options.checkFootprints ? 1 : 0, nameOf(config.options.compression),
     (unsigned long long)s.payloadBytesSentTotal, s.codecSecondsMaxRank, nameOf(m.codec),
-    spanEncoding(config.options) == RangeEncoding::TrimmedEnds ? 1 : 0, config.options.clipToDrawnRegion ? 1 : 0);
+    spanEncoding(config.options, Compression::Off) == RangeEncoding::TrimmedEnds ? 1 : 0, // the option
+    config.options.clipToDrawnRegion ? 1 : 0);
 }
 
 struct Totals
