@@ -140,7 +140,7 @@ TEST(Schedule, AssignSpansEqualsAssignSpanBySpan)
       schedule.coverRanks.insert(schedule.coverRanks.end(), cover.begin(), cover.end());
       schedule.spans.push_back(span);
     }
-    ASSERT_GT(hostCovers, 1000); // the host's branch is exercised at every k
+    ASSERT_GT(hostCovers, 1000); // the spans the host covers, where the rules differ
     for (const AssignmentPolicy& policy : { AssignmentPolicy::paper(), AssignmentPolicy::hostAware(host) })
     {
       policy.assignSpans(schedule, 0);
