@@ -15,7 +15,8 @@ enum class AssignmentRule
   // k - 1 pieces into the host; elsewhere, k - 1 pieces plus one result, of which one result
   // enters the host. So the host takes every k = 2 span it covers (one piece in either way, one
   // span less in total), and no span of k >= 3, which goes to the paper's rule over the other
-  // covers. Spans the host does not cover follow the paper's rule.
+  // covers (where the host lies behind them, the plan then keeps its piece home: SLICPlan.h).
+  // Spans the host does not cover follow the paper's rule.
   HostAware,
 };
 

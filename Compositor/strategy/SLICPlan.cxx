@@ -13,12 +13,14 @@ struct SpanRole
   bool blends = false;     // composites the span
   int32_t hostSource = -1; // host only: whose bytes fill the span in the final image
   bool hostSourceSendsResult = false; // ... a blended result rather than its own piece
+  bool hostFinishes = false; // the host keeps its piece, to blend it behind the compositor's result
 };
 
 // Non-host ranks schedule only the spans they cover; the host schedules every span.
-SpanRole roleOf(const Schedule& schedule, const Span& span, int32_t me, int32_t host)
+SpanRole roleOf(const Schedule& schedule, const Span& span, int32_t me, int32_t host, bool hostFinishes)
 {
   SpanRole role;
+  role.hostFinishes = hostFinishes;
   const bool mine = me != host || schedule.covers(span, me);
   if (mine && span.coverCount == 1)
   {
@@ -26,7 +28,8 @@ SpanRole roleOf(const Schedule& schedule, const Span& span, int32_t me, int32_t 
   }
   else if (mine)
   {
-    role.sendTo = span.compositor == me ? -1 : span.compositor;
+    const bool keepsPiece = span.compositor == me || (me == host && hostFinishes);
+    role.sendTo = keepsPiece ? -1 : span.compositor;
     role.blends = span.compositor == me;
   }
   if (me == host && span.coverCount == 1)
@@ -57,17 +60,23 @@ uint32_t expectSlice(SLICPlan& plan, int32_t sender, std::vector<SLICPlan::Slot>
   return plan.sliceCount++;
 }
 
-// The pieces of an overlap span in visibility order: this rank's own, or a slice from each peer.
-void addBlendJob(SLICPlan& plan, const Schedule& schedule, uint32_t index, int me, int host, const RangeCodec& codec,
-  const std::vector<int>& orderPosition, std::vector<int32_t>& orderedCover)
+// The pieces of an overlap span in visibility order: this rank's own, or a slice from each peer;
+// not the host's where the host finishes the span.
+void addBlendJob(SLICPlan& plan, const Schedule& schedule, uint32_t index, int me, int host, bool hostFinishes,
+  const RangeCodec& codec, const std::vector<int>& orderPosition, std::vector<int32_t>& orderedCover)
 {
   const Span& span = schedule.spans[index];
   const int32_t* cover = schedule.cover(span);
   orderedCover.assign(cover, cover + span.coverCount);
+  if (hostFinishes)
+  {
+    orderedCover.erase(std::find(orderedCover.begin(), orderedCover.end(), host));
+  }
   std::sort(orderedCover.begin(), orderedCover.end(),
     [&](int32_t a, int32_t b) { return orderPosition[size_t(a)] < orderPosition[size_t(b)]; });
   const size_t bytes = codec.capacity(span.length());
-  SLICPlan::BlendJob job{ index, uint32_t(plan.pieces.size()), me != host, plan.resultBlendBytes };
+  SLICPlan::BlendJob job{ index, uint32_t(plan.pieces.size()), uint32_t(orderedCover.size()), me != host,
+    plan.resultBlendBytes };
   for (const int32_t rank : orderedCover)
   {
     plan.pieceReceiveCapacity[size_t(rank)] += rank == me ? 0 : bytes;
@@ -83,9 +92,23 @@ void addBlendJob(SLICPlan& plan, const Schedule& schedule, uint32_t index, int m
 }
 } // namespace
 
-void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, const RangeCodec& codec,
-  const std::vector<int>& orderPosition, SLICPlan& plan)
+bool hostFinishes(const Schedule& schedule, const Span& span, int host, AssignmentRule rule, bool orderFree,
+  const std::vector<int>& orderPosition)
 {
+  if (rule != AssignmentRule::HostAware || span.coverCount < 2 || span.compositor == host ||
+    !schedule.covers(span, host))
+  {
+    return false;
+  }
+  const int32_t* cover = schedule.cover(span);
+  return orderFree || std::all_of(cover, cover + span.coverCount,
+                        [&](int32_t rank) { return orderPosition[size_t(rank)] <= orderPosition[size_t(host)]; });
+}
+
+void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, AssignmentRule rule,
+  const RangeCodec& codec, const std::vector<int>& orderPosition, SLICPlan& plan)
+{
+  const bool orderFree = codec.layout().hasDepth(); // z-buffer's merge is commutative and associative
   const size_t peers = size_t(ranks);
   plan.pieceSendCapacity.assign(peers, 0);
   plan.pieceReceiveCapacity.assign(peers, 0);
@@ -104,8 +127,9 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
   for (uint32_t index = 0; index < schedule.spans.size(); ++index)
   {
     const Span& span = schedule.spans[index];
-    const SpanRole role = roleOf(schedule, span, me, host);
-    if (role.sendTo >= 0 || role.blends || role.hostSource == host)
+    const SpanRole role =
+      roleOf(schedule, span, me, host, hostFinishes(schedule, span, host, rule, orderFree, orderPosition));
+    if (role.sendTo >= 0 || role.blends || role.hostSource == host || (me == host && role.hostFinishes))
     {
       plan.ownSpans.push_back({ index, role.sendTo });
     }
@@ -115,11 +139,11 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
     }
     if (role.blends)
     {
-      addBlendJob(plan, schedule, index, me, host, codec, orderPosition, orderedCover);
+      addBlendJob(plan, schedule, index, me, host, role.hostFinishes, codec, orderPosition, orderedCover);
     }
     if (role.hostSource == host)
     {
-      plan.assemblyJobs.push_back({ index, SLICPlan::LocalImage });
+      plan.assemblyJobs.push_back({ index, SLICPlan::LocalImage, false });
     }
     else if (role.hostSource >= 0)
     {
@@ -127,7 +151,7 @@ void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, con
       auto& slots = role.hostSourceSendsResult ? plan.resultSlots[source] : plan.pieceSlots[source];
       (role.hostSourceSendsResult ? plan.resultReceiveCapacity : plan.pieceReceiveCapacity)[source] +=
         codec.capacity(span.length());
-      plan.assemblyJobs.push_back({ index, expectSlice(plan, role.hostSource, slots, span) });
+      plan.assemblyJobs.push_back({ index, expectSlice(plan, role.hostSource, slots, span), role.hostFinishes });
     }
   }
 }

@@ -4,11 +4,16 @@
 //
 // Every span of this rank's schedule has a role. A no-overlap span (k = 1) goes from its one rank
 // straight to the host. An overlap span (k >= 2) is blended, front to back, by its compositor from
-// the pieces of its cover set, and the result goes to the host. The plan lists, per peer, what this
-// rank packs for it and what it expects from it, in the same order on both sides, so that no span
-// header travels; the blends and, on the host, where every span of the final image comes from.
-// A pure value: no image, no message, so it is tested without MPI against the schedule.
+// the pieces of its cover set, and the result goes to the host. Under the host-aware rule the host
+// finishes an overlap span that another rank composites where its own piece is the last the fold
+// takes (it is the farthest cover, or the merge is z-buffer's, which ignores order): the compositor
+// blends the other pieces, and the host blends its own behind their result, so that its piece
+// never travels and the bits are the fold's. The plan lists, per peer, what this rank packs for it
+// and what it expects from it, in the same order on both sides, so that no span header travels;
+// the blends and, on the host, where every span of the final image comes from. A pure value: no
+// image, no message, so it is tested without MPI against the schedule.
 #include "image/RangeCodec.h"
+#include "schedule/AssignmentPolicy.h"
 #include "schedule/Schedule.h"
 
 #include <cstdint>
@@ -29,12 +34,14 @@ struct SLICPlan
     uint32_t slice;
     uint32_t pixels;
   };
-  // An overlap span this rank blends: its pieces (pieces[firstPiece, + coverCount)) in visibility
-  // order, and, when the host is elsewhere, where its result lies among the results sent.
+  // An overlap span this rank blends: its pieces (pieces[firstPiece, + pieceCount)) in visibility
+  // order, and, when the host is elsewhere, where its result lies among the results sent. The
+  // pieces are the span's covers, less the host where the host finishes the span.
   struct BlendJob
   {
     uint32_t span;
     uint32_t firstPiece;
+    uint32_t pieceCount;
     bool sendsResult;
     size_t resultOffset; // dense bytes into the results, when sendsResult
   };
@@ -45,11 +52,13 @@ struct SLICPlan
     uint32_t span;
     int32_t sendTo;
   };
-  // A span the host writes into the final image, from a slice or its own image.
+  // A span the host writes into the final image, from a slice or its own image; where the host
+  // finishes the span, the slice is a result, and the host's own piece is blended behind it.
   struct AssemblyJob
   {
     uint32_t span;
     uint32_t source;
+    bool ownPieceBehind;
   };
 
   // Per peer, in bytes: the most each message can hold (encoded messages are bounded, not exact).
@@ -69,8 +78,15 @@ struct SLICPlan
 };
 
 // Fills plan (its vectors keep their capacity from frame to frame) for rank me of ranks, host
-// host, from me's schedule; orderPosition[r] is rank r's place in the visibility order.
-void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, const RangeCodec& codec,
-  const std::vector<int>& orderPosition, SLICPlan& plan);
+// host, from me's schedule, whose spans rule assigned; orderPosition[r] is rank r's place in the
+// visibility order.
+void planSLICExchange(const Schedule& schedule, int me, int host, int ranks, AssignmentRule rule,
+  const RangeCodec& codec, const std::vector<int>& orderPosition, SLICPlan& plan);
+
+// Whether the host finishes this overlap span (see above): the host-aware rule, a compositor other
+// than the host, the host among the covers, and its piece the fold's last. Every rank computes it
+// alike from its schedule and the visibility order.
+bool hostFinishes(const Schedule& schedule, const Span& span, int host, AssignmentRule rule, bool orderFree,
+  const std::vector<int>& orderPosition);
 
 } // namespace slic

@@ -175,7 +175,8 @@ void SLICStrategy::finishAfterFailure(
     }
     computeSchedule(frame);
     hostRank_ = frame.description.hostRank;
-    planSLICExchange(schedule(), comm.rank(), hostRank_, comm.size(), codec_, frame.orderPosition, plan_);
+    planSLICExchange(
+      schedule(), comm.rank(), hostRank_, comm.size(), options_.assignment, codec_, frame.orderPosition, plan_);
   }
   postPieces(Payload::Empty);
   postResult(frame, Payload::Empty);
@@ -280,7 +281,8 @@ void SLICStrategy::countPixelsOutsideFootprint(
 void SLICStrategy::planExchange(const PreparedFrame& frame)
 {
   const Communicator& comm = communicator();
-  planSLICExchange(schedule(), comm.rank(), frame.description.hostRank, comm.size(), codec_, frame.orderPosition, plan_);
+  planSLICExchange(schedule(), comm.rank(), frame.description.hostRank, comm.size(), options_.assignment, codec_,
+    frame.orderPosition, plan_);
   hostRank_ = frame.description.hostRank;
   pieceMessageSender_.clear();
   exclusivePrefixSum(plan_.pieceSendCapacity, pieceSendOffset_);
@@ -399,7 +401,7 @@ void SLICStrategy::receivePiecesAndBlend(
   for (uint32_t j = 0; j < plan_.blendJobs.size(); ++j)
   {
     const SLICPlan::BlendJob& job = plan_.blendJobs[j];
-    for (uint32_t i = 0; i < schedule().spans[job.span].coverCount; ++i)
+    for (uint32_t i = 0; i < job.pieceCount; ++i)
     {
       const uint32_t piece = plan_.pieces[job.firstPiece + i];
       if (piece != SLICPlan::LocalImage)
@@ -450,7 +452,7 @@ void SLICStrategy::blend(const SLICPlan::BlendJob& job, const PreparedFrame& fra
   const Span& span = schedule().spans[job.span];
   const size_t count = size_t(span.length());
   const BlendTarget to = targetOf(job, frame, result);
-  for (uint32_t i = 0; i < span.coverCount; ++i)
+  for (uint32_t i = 0; i < job.pieceCount; ++i)
   {
     const uint32_t piece = plan_.pieces[job.firstPiece + i];
     if (piece == SLICPlan::LocalImage)
@@ -493,24 +495,34 @@ void SLICStrategy::postResult(const PreparedFrame& frame, Payload payload)
   progress_.resultPosted = true;
 }
 
+// Every span of the final image: the host's own pixels, or a slice, with the host's own piece
+// blended behind a result where the host finishes the span.
 void SLICStrategy::assemble(
   const PreparedFrame& frame, const ConstImageView& local, const ImageView& result, Statistics& statistics)
 {
-  const bool depth = frame.layout.hasDepth();
+  const PixelLayout& layout = frame.layout;
+  const bool depth = layout.hasDepth();
   for (const SLICPlan::AssemblyJob& job : plan_.assemblyJobs)
   {
     const Span& span = schedule().spans[job.span];
     if (job.source == SLICPlan::LocalImage)
     {
-      copySegment(local, frame.layout, span.y, span.x0, span.x1, result);
+      copySegment(local, layout, span.y, span.x0, span.x1, result);
       continue;
     }
     const WireSlice& slice = slices_[job.source];
-    if (slice.begin)
+    if (!slice.begin)
     {
-      recordDecode(accumulatePacked(codec_, slice.begin, slice.end, size_t(span.length()),
-                     result.colorAt(span.x0, span.y), depth ? result.depthAt(span.x0, span.y) : nullptr, true),
-        statistics);
+      continue;
+    }
+    uint8_t* const color = result.colorAt(span.x0, span.y);
+    float* const spanDepth = depth ? result.depthAt(span.x0, span.y) : nullptr;
+    const size_t count = size_t(span.length());
+    recordDecode(accumulatePacked(codec_, slice.begin, slice.end, count, color, spanDepth, true), statistics);
+    if (job.ownPieceBehind)
+    {
+      statistics.blendedPixels += accumulateBehind(layout, color, spanDepth, local.colorAt(span.x0, span.y),
+        depth ? local.depthAt(span.x0, span.y) : nullptr, count, false);
     }
   }
 }

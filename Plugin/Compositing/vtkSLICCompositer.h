@@ -22,9 +22,10 @@ public:
 
   ///@{
   /**
-   * Let the host composite every two-rank overlap span it covers, and no larger one: never more
-   * bytes into the host than the paper's rule, for a little more in total. Default on; off is the
-   * paper's assignment rule.
+   * Let the host composite every two-rank overlap span it covers, and no larger one, though it
+   * blends its own piece behind the result of a larger one where it lies behind the others:
+   * never more bytes into the host than the paper's rule, for a little more in total. Default
+   * on; off is the paper's assignment rule.
    */
   vtkSetMacro(HostAware, bool);
   vtkGetMacro(HostAware, bool);

@@ -47,8 +47,9 @@
         </Hints>
         <Documentation>
           SLIC only: which rank blends each span that several ranks cover. HostAware (the
-          default) lets the host blend the two-rank overlaps it covers, which never sends more
-          bytes into the host and often fewer in all; Paper is the rule of the SLIC paper.
+          default) lets the host blend the two-rank overlaps it covers, and blend its own piece
+          behind the result of a larger one where it lies behind the others, which never sends
+          more bytes into the host and often fewer in all; Paper is the rule of the SLIC paper.
         </Documentation>
       </IntVectorProperty>
 

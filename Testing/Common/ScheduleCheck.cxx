@@ -333,4 +333,21 @@ std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tal
   return problem;
 }
 
+bool hostFinishesSpan(const Schedule& schedule, const Span& span, int host, bool hostAware, bool orderFree,
+  const std::vector<int>& orderPosition)
+{
+  if (!hostAware || span.coverCount < 2 || span.compositor == host)
+  {
+    return false;
+  }
+  bool covered = false, farthest = true;
+  for (uint32_t i = 0; i < span.coverCount; ++i)
+  {
+    const int rank = schedule.cover(span)[i];
+    covered = covered || rank == host;
+    farthest = farthest && orderPosition[size_t(rank)] <= orderPosition[size_t(host)];
+  }
+  return covered && (farthest || orderFree);
+}
+
 } // namespace slic::testing

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace slic::testing
 {
@@ -29,5 +30,12 @@ std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tal
 // "" when the two schedules are the same, span for span and cover set for cover set; else where
 // they first differ.
 std::string sameSchedule(const Schedule& expected, const Schedule& actual);
+
+// Whether the host blends its own piece of an overlap span behind another compositor's result,
+// worked out from the rule's statement (Documentation/Design.md, "Host-aware assignment") rather
+// than the plan's code: the host-aware rule, a compositor other than the host, the host among the
+// covers, and no cover behind it in orderPosition (any cover where the merge ignores order).
+bool hostFinishesSpan(const Schedule& schedule, const Span& span, int host, bool hostAware, bool orderFree,
+  const std::vector<int>& orderPosition);
 
 } // namespace slic::testing

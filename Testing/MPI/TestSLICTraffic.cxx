@@ -1,12 +1,16 @@
 // SLIC's counted traffic equals what its schedule predicts span by span, and never beats the two
 // lower bounds of Documentation/Design.md ("Lower bounds"), counted here pixel by pixel.
 #include "MPICase.h"
+#include "ScheduleCheck.h"
+#include "geometry/Viewpoint.h"
+#include "schedule/VisibilityOrder.h"
 #include "strategy/SLICStrategy.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstring>
+#include <numeric>
 
 using namespace slic;
 using namespace slic::testing;
@@ -21,10 +25,41 @@ struct Traffic
   uint64_t hostTransfers = 0; // ... into the host
 };
 
-// Pieces go to compositors; results and no-overlap spans go to the host. Each transfer of a span
-// carries bytesOf(span).
+// The overlap spans whose host piece stays on the host, to be blended behind the compositor's
+// result (hostFinishesSpan), in one frame: the visibility order of its blocks and its rule.
+struct HostFinishes
+{
+  HostFinishes(const SLICStrategy& slic, const FrameDescription& frame, int ranks, AssignmentRule rule)
+    : schedule(slic.schedule())
+    , host(frame.hostRank)
+    , hostAware(rule == AssignmentRule::HostAware)
+    , orderFree(frame.mode == CompositeMode::ZBuffer)
+    , orderPosition(size_t(ranks))
+  {
+    std::vector<int> order(static_cast<size_t>(ranks));
+    std::iota(order.begin(), order.end(), 0);
+    EXPECT_TRUE(orderFree || visibilityOrder(frame.bounds, viewpointOf(frame.viewProjection), order));
+    for (int position = 0; position < ranks; ++position)
+    {
+      orderPosition[size_t(order[size_t(position)])] = position;
+    }
+  }
+  bool operator()(const Span& span) const
+  {
+    return hostFinishesSpan(schedule, span, host, hostAware, orderFree, orderPosition);
+  }
+
+  const Schedule& schedule;
+  int host;
+  bool hostAware;
+  bool orderFree;
+  std::vector<int> orderPosition;
+};
+
+// Pieces go to compositors, but a host's piece of a span it finishes; results and no-overlap
+// spans go to the host. Each transfer of a span carries bytesOf(span).
 template <typename BytesOf>
-Traffic predictTransfers(const Schedule& schedule, int host, BytesOf&& bytesOf)
+Traffic predictTransfers(const Schedule& schedule, int host, const HostFinishes& finishes, BytesOf&& bytesOf)
 {
   Traffic traffic;
   for (const Span& span : schedule.spans)
@@ -40,8 +75,9 @@ Traffic predictTransfers(const Schedule& schedule, int host, BytesOf&& bytesOf)
       traffic.hostTransfers += remote;
       continue;
     }
-    traffic.sent += (k - 1) * bytes;
-    traffic.transfers += k - 1;
+    const uint64_t pieces = k - 1 - (finishes(span) ? 1 : 0);
+    traffic.sent += pieces * bytes;
+    traffic.transfers += pieces;
     if (span.compositor == host)
     {
       traffic.intoHost += (k - 1) * bytes;
@@ -58,9 +94,10 @@ Traffic predictTransfers(const Schedule& schedule, int host, BytesOf&& bytesOf)
   return traffic;
 }
 
-Traffic predictFromSchedule(const Schedule& schedule, int host, size_t pixelBytes)
+Traffic predictFromSchedule(const Schedule& schedule, int host, const HostFinishes& finishes, size_t pixelBytes)
 {
-  return predictTransfers(schedule, host, [&](const Span& span) { return uint64_t(span.length()) * pixelBytes; });
+  return predictTransfers(
+    schedule, host, finishes, [&](const Span& span) { return uint64_t(span.length()) * pixelBytes; });
 }
 
 Traffic lowerBounds(const std::vector<Footprint>& footprints, int host, int width, int height, size_t pixelBytes)
@@ -103,7 +140,8 @@ TEST(SLICTraffic, CountsEqualTheSchedulesPredictionAndRespectTheBounds)
       if (comm.rank() == host)
       {
         const size_t pixelBytes = colorBytesPerPixel(format);
-        const Traffic predicted = predictFromSchedule(slic.schedule(), host, pixelBytes);
+        const HostFinishes finishes(slic, scene.frame, comm.size(), StrategyOptions{}.assignment);
+        const Traffic predicted = predictFromSchedule(slic.schedule(), host, finishes, pixelBytes);
         const Traffic bound = lowerBounds(slic.footprints(), host, scene.frame.width, scene.frame.height, pixelBytes);
         EXPECT_EQ(summary.bytesSentTotal, predicted.sent) << scene.describe();
         EXPECT_EQ(summary.bytesIntoHost, predicted.intoHost) << scene.describe();
@@ -160,7 +198,9 @@ TEST(SLICTraffic, ActivePixelsAndHostAwareAssignmentCountAsPredicted)
         {
           continue;
         }
-        const Traffic predicted = predictFromSchedule(slic.schedule(), host, wireBytesPerPixel(PixelFormat::RGBA8, mode));
+        const HostFinishes finishes(slic, scene.frame, comm.size(), options.assignment);
+        const Traffic predicted =
+          predictFromSchedule(slic.schedule(), host, finishes, wireBytesPerPixel(PixelFormat::RGBA8, mode));
         const uint64_t header = records ? 4 : 0;
         const std::string where = scene.describe() + (activePixels ? " rle" : records ? " trim" : "") +
           (hostAware ? " host-aware" : "");
@@ -200,8 +240,9 @@ TEST(SLICTraffic, TrimmedEndsLeaveTheClearedColumnsOut)
     {
       continue;
     }
-    const Traffic denseTraffic = predictFromSchedule(trimmed.schedule(), 0, 4);
-    const Traffic bound = predictTransfers(trimmed.schedule(), 0,
+    const HostFinishes finishes(trimmed, scene.frame, comm.size(), trimmedOptions.assignment);
+    const Traffic denseTraffic = predictFromSchedule(trimmed.schedule(), 0, finishes, 4);
+    const Traffic bound = predictTransfers(trimmed.schedule(), 0, finishes,
       [&](const Span& span) {
         const int kept = std::max(0, std::min(span.x1, right) - std::max(span.x0, cleared));
         return kept == 0 ? uint64_t(4) : 4 * uint64_t(kept) + 8; // one record of background, or two at most
@@ -233,7 +274,9 @@ TEST(SLICTraffic, CompressedFramesAreNotTrimmed)
     {
       continue;
     }
-    const Traffic dense = predictFromSchedule(compressed.schedule(), 0, 4);
+    const Traffic dense =
+      predictFromSchedule(
+      compressed.schedule(), 0, HostFinishes(compressed, scene.frame, comm.size(), compressedOptions.assignment), 4);
     ASSERT_GT(dense.transfers, 0u) << scene.describe();
     EXPECT_EQ(compressed.summary().payloadBytesSentTotal, dense.sent) << scene.describe();
     EXPECT_NE(trimmed.summary().payloadBytesSentTotal, dense.sent) << "the trimmed frame must differ to prove it";

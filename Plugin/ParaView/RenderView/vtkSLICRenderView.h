@@ -61,7 +61,8 @@ public:
   /**
    * SLIC's rule for which rank blends each overlap span, one of AssignmentRules: the paper's
    * (a covering rank by position), or host-aware (the default: the host keeps the two-rank
-   * overlaps it covers, never more bytes into the host; in total not always fewer, see
+   * overlaps it covers, and finishes a larger one it lies behind by blending its own piece
+   * behind the result; never more bytes into the host, in total not always fewer, see
    * Documentation/ParaView.md). Only SLIC uses it.
    * Any other value is refused with an error and leaves the rule unchanged.
    */
