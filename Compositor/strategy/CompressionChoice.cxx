@@ -30,7 +30,7 @@ Compression CompressionChoice::forNextFrame() const
   {
     return Codecs[frames_ % RemeasureEvery];
   }
-  return chosen_;
+  return frames_ == recheckAt_ ? recheck_ : chosen_;
 }
 
 Compression CompressionChoice::fastestEstimated() const
@@ -106,6 +106,13 @@ void CompressionChoice::updateChoice()
   const Compression fastest = fastestEstimated();
   if (!choiceMade_ || estimatedSeconds(fastest) < Hysteresis * estimatedSeconds(chosen_))
   {
+    // Its figures may come from frames that stalled (a study's run at 16 nodes kept frames
+    // uncompressed for 4 views after one such switch: Benchmarks.md, "Auto's choice").
+    if (choiceMade_ && fastest != chosen_)
+    {
+      recheck_ = chosen_;
+      recheckAt_ = frames_ + RecheckAfter - 1;
+    }
     chosen_ = fastest;
     choiceMade_ = true;
   }

@@ -5,7 +5,8 @@
 // exchange and collect, codec time and every wait included) per payload byte, estimates the next
 // frame's time with each codec as that times the last frame's payload, and takes the smallest, so
 // every rank makes the same choice with no message of its own. Once chosen, a codec is left only
-// for one estimated 10% faster.
+// for one estimated 10% faster, and the codec left runs once more a few frames later, so that a
+// stall that made it look slow does not hold the choice until the next measuring frames.
 #include "image/MessageCompression.h"
 #include "strategy/Statistics.h"
 
@@ -27,6 +28,8 @@ public:
   // Auto measures each codec once before choosing, and again every this many frames, so that a
   // link that changes speed is noticed.
   static constexpr int RemeasureEvery = 64;
+  // The codec just left runs again this many frames after the switch.
+  static constexpr int RecheckAfter = 4;
 
 private:
   // Seconds per payload byte of a codec's latest frames in a row: a probe starts afresh, so that no
@@ -54,6 +57,8 @@ private:
   Compression lastUsed_ = Compression::Off;
   Compression chosen_ = Compression::Off; // once every codec is measured
   bool choiceMade_ = false;
+  Compression recheck_ = Compression::Off; // the codec last left, and the frame it runs again
+  int recheckAt_ = -1;
 };
 
 } // namespace slic

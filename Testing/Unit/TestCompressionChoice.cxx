@@ -135,3 +135,27 @@ TEST(CompressionChoice, ACodecInUseIsLeftOnlyForOneClearlyFaster)
   runOn(choice, linkWhereCodecsTake(0.050, 0.060), frame, 23);
   EXPECT_EQ(choice.forNextFrame(), Compression::LZ4) << "LZ4 estimated 17% faster";
 }
+
+// A codec that two stalled frames made look slow is left, and runs again RecheckAfter frames later:
+// where its frames are fast again, the choice returns to it rather than waiting for the next
+// measuring frames.
+TEST(CompressionChoice, ACodecLeftAfterAStallIsTriedAgainSoon)
+{
+  CompressionChoice choice(Compression::Auto);
+  int frame = 0;
+  const Link normal = linkWhereCodecsTake(0.050, 0.040);
+  ASSERT_EQ(runOn(choice, normal, frame, 10), Compression::Zstd);
+  runOn(choice, linkWhereCodecsTake(0.050, 0.200), frame, 12);
+  ASSERT_EQ(choice.forNextFrame(), Compression::LZ4) << "zstd's median took the stall";
+  const int switched = frame;
+  bool recheckedZstd = false;
+  for (; frame < switched + CompressionChoice::RecheckAfter; ++frame)
+  {
+    const Compression used = choice.forNextFrame();
+    recheckedZstd = recheckedZstd || used == Compression::Zstd;
+    choice.learn(used, normal.at(used));
+  }
+  EXPECT_TRUE(recheckedZstd) << "zstd runs again within RecheckAfter frames of the switch";
+  EXPECT_EQ(choice.forNextFrame(), Compression::Zstd) << "and is chosen again";
+  EXPECT_EQ(runOn(choice, normal, frame, 30), Compression::Zstd);
+}
