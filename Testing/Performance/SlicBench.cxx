@@ -125,8 +125,10 @@ const char* CsvHeader = "algorithm,rle,mode,policy,ranks,width,height,format,vie
                         "lower_bound_bytes,host_lower_bound_bytes,max_abs_error,bytes_received_max_rank,"
                         "messages_received_max_rank,blended_pixels_max_rank,result_checksum,footprint_check,"
                         "compression,payload_bytes_sent_total,codec_s_max_rank,codec,trim,clip_drawn\n";
-// --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest.
-const char* FrameCsvHeader = "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum\n";
+// --frame-csv: every frame checked, for the fault runs, where one frame can differ from the rest,
+// and with its codec and bytes into the host, for auto's choice frame by frame.
+const char* FrameCsvHeader =
+  "algorithm,view,frame,wall_start_s,time_s,max_abs_error,result_checksum,codec,bytes_into_host\n";
 // --rank-csv: where each rank's time goes (the paper's Figure 13).
 const char* RankCsvHeader =
   "algorithm,ranks,width,height,view,rank,validate_s,schedule_s,exchange_s,blend_s,collect_s,total_s\n";
@@ -410,8 +412,13 @@ int run(Communicator& comm, const BenchOptions& options)
       {
         if (frameCsv)
         {
-          std::fprintf(frameCsv, "%s,%d,%d,%.6f,%.6e,%.6g,%016llx\n", name.c_str(), view, f, wallStart, seconds,
-            maxAbsDifference(result.view(), expected.view()), (unsigned long long)imageChecksum(result.view()));
+          // IceT does not say what entered the host.
+          const Strategy& strategy = *strategies[a];
+          const bool iceT = configs[a].name.rfind("icet-", 0) == 0;
+          const std::string intoHost = iceT ? "" : std::to_string(strategy.summary().bytesIntoHost);
+          std::fprintf(frameCsv, "%s,%d,%d,%.6f,%.6e,%.6g,%016llx,%s,%s\n", name.c_str(), view, f, wallStart, seconds,
+            maxAbsDifference(result.view(), expected.view()), (unsigned long long)imageChecksum(result.view()),
+            nameOf(strategy.frameCompression()), intoHost.c_str());
           std::fflush(frameCsv);
         }
       };

@@ -21,7 +21,8 @@ algorithm at the largest node count: measured, model, floor and their ratios), O
 - bytes.png: bytes sent against the lower bound;
 - goals.md: for every node count and size, SLIC's default against the uncompressed floor (the
   active-pixel bytes into the host over the link's rate), against icet-tree and the fastest
-  other algorithm, and its image against uncompressed SLIC's; then 32 nodes' time over 4 nodes'.
+  other algorithm, its image against uncompressed SLIC's, and the codecs auto ran its timed frames
+  with (frames-n*-s*.csv, when the study wrote them); then 32 nodes' time over 4 nodes'.
 
 SLIC's default here is the compositers' and the SLIC views': dense spans with their background
 ends trimmed, footprints clipped to what each rank drew, the host-aware rule and compression auto
@@ -33,6 +34,7 @@ import collections
 import csv
 import glob
 import os
+import re
 import sys
 
 import matplotlib
@@ -145,7 +147,7 @@ def main(out):
     plot_views(os.path.join(out, "figure9.png"), rows)
     plot_rank_phases(out)
     write_crossover(out, times)
-    write_goals(os.path.join(out, "goals.md"), rows, times)
+    write_goals(os.path.join(out, "goals.md"), rows, times, default_codecs(out))
     policy = "host-aware" if any(r["policy"] == "host-aware" for r in rows) else "paper"  # one, if both ran
     slic = [r for r in rows if r["algorithm"] == "slic" and r["rle"] == "0" and r["policy"] == policy
             and papers_form(label(r))]
@@ -361,16 +363,29 @@ def uncompressed_floor(row):
     return int(row["host_lower_bound_bytes"]) / cluster_model.PAPER_CLUSTER.beta
 
 
-def write_goals(path, rows, times):
+def default_codecs(out):
+    """(nodes, size) -> how many of SLIC's default's timed frames ran each codec (frames-n*-s*.csv)."""
+    counts = collections.defaultdict(collections.Counter)
+    for path in glob.glob(os.path.join(out, "frames-n*-s*.csv")):
+        n, size = re.fullmatch(r"frames-n(\d+)-s(\d+)\.csv", os.path.basename(path)).groups()
+        with open(path) as stream:
+            for row in csv.DictReader(stream):
+                if row["algorithm"] == SLIC_DEFAULT and int(row["frame"]) > 0 and row.get("codec"):
+                    counts[(int(n), int(size))][row["codec"]] += 1
+    return counts
+
+
+def write_goals(path, rows, times, codecs):
     """SLIC's default at every point: x the uncompressed floor, against icet-tree and the fastest
-    other algorithm, and the views whose image equals uncompressed dense SLIC's (checksums)."""
+    other algorithm, the views whose image equals uncompressed dense SLIC's (checksums), and
+    auto's codecs over the timed frames."""
     by = collections.defaultdict(dict)  # (nodes, size) -> label -> {view: row}
     for row in rows:
         by[(int(row["ranks"]), int(row["width"]))].setdefault(label(row), {})[int(row["view"])] = row
     with open(path, "w") as table:
         table.write(f"| nodes | size | {SLIC_DEFAULT} (s) | x floor | floor (s) | icet-tree (s) | vs icet-tree |"
-                    " fastest other (s) | vs it | image = slic's, views |\n")
-        table.write("|" + " --- |" * 10 + "\n")
+                    " fastest other (s) | vs it | image = slic's, views | codecs, timed frames |\n")
+        table.write("|" + " --- |" * 11 + "\n")
         for (n, size), labels in sorted(by.items()):
             default, dense = labels.get(SLIC_DEFAULT), labels.get("slic")
             if not default:
@@ -385,7 +400,8 @@ def write_goals(path, rows, times):
             table.write(f"| {n} | {size}x{size} | {time:.4f} | {time / floor:.3f} | {floor:.4f} | "
                         + (f"{icet:.4f} | {icet / time:.2f}x | " if icet else "n/a | | ")
                         + (f"{others[fastest]:.4f} ({fastest}) | {others[fastest] / time:.2f}x | " if fastest else "n/a | | ")
-                        + f"{same} of {len(default)} |\n")
+                        + f"{same} of {len(default)} | "
+                        + (", ".join(f"{c} {k}" for c, k in codecs[(n, size)].most_common()) or "n/a") + " |\n")
         for size in sorted({s for name, s in times if name == SLIC_DEFAULT}):
             per = times[(SLIC_DEFAULT, size)]
             if 4 in per and 32 in per:

@@ -3,7 +3,8 @@
 # send and binary swap, each with and without active-pixel encoding and with compression off and
 # auto, SLIC also with trimmed span ends and clipped footprints, and IceT's strategies, for several
 # node counts and image sizes. Writes one CSV per (nodes, size) under OUT, another of each rank's
-# phases (Figure 13), and the figures (paper_figures.py). Root only (network namespaces). Progress
+# phases (Figure 13), another of every frame (its codec: auto's choices), and the figures
+# (paper_figures.py). Root only (network namespaces). Progress
 # is printed as it goes, a line per view. First, outside the network, it counts the spans of every
 # (nodes, size) over 120 views for Figures 11 and 12 (slic-schedule-bench; spans-n*-s*.csv).
 #
@@ -118,6 +119,7 @@ for n in "${nodes[@]}"; do
     "$netemu" run "$n" -- "$build/bin/slic-bench" "${scene_options[@]}" --algorithm "$algorithms" --rle both \
       --trim both --clip-drawn both --compression off,auto --size "${size}x${size}" --views "$views" \
       --frames "$frames" --format rgba8 --csv "$out/paper-n$n-s$size.csv" --rank-csv "$out/ranks-n$n-s$size.csv" \
+      --frame-csv "$out/frames-n$n-s$size.csv" \
       | tee "$out/paper-n$n-s$size.log" | report_views "$n nodes, ${size}x${size}"
     sed -n '/means over views/,$p' "$out/paper-n$n-s$size.log" | sed 's/^/[paper]   /'
     rm -rf "$cache_root/n$n-s$size"
