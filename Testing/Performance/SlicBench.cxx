@@ -45,6 +45,12 @@ struct Measurement
   Compression codec = Compression::Off;
 };
 
+// IceT's strategies, whose names are IceT's (icet-tree, icet-radixk, ...).
+bool isIceT(const std::string& name)
+{
+  return name.rfind("icet-", 0) == 0;
+}
+
 double median(std::vector<double> values)
 {
   std::sort(values.begin(), values.end());
@@ -152,7 +158,7 @@ void writeRow(std::FILE* out, const testing::StrategyConfig& config, int ranks, 
     : config.options.assignment == AssignmentRule::HostAware ? "host-aware"
                                                               : "paper";
   // IceT reports only the bytes each rank sent: what it received, its messages and blends stay empty.
-  const bool iceT = config.name.rfind("icet-", 0) == 0;
+  const bool iceT = isIceT(config.name);
   const std::string intoHost = iceT ? "" : std::to_string(s.bytesIntoHost);
   const std::string messagesTotal = iceT ? "" : std::to_string(s.messagesTotal);
   const std::string messagesMaxRank = iceT ? "" : std::to_string(s.messagesMaxRank);
@@ -191,7 +197,7 @@ void printSummary(const BenchOptions& options, int ranks, const std::vector<test
     const Totals& t = totals.at(name);
     const double n = std::max(t.views, 1);
     char intoHost[32] = "n/a", hostRatio[32] = "n/a"; // IceT does not say what entered the host
-    if (config.name.rfind("icet-", 0) != 0)
+    if (!isIceT(config.name))
     {
       std::snprintf(intoHost, sizeof(intoHost), "%.0f", t.bytesIntoHost / n);
       std::snprintf(hostRatio, sizeof(hostRatio), "%.3f", t.hostBound > 0 ? t.bytesIntoHost / t.hostBound : 0.0);
@@ -234,7 +240,7 @@ std::vector<testing::StrategyConfig> configsOf(const BenchOptions& options)
   std::vector<testing::StrategyConfig> configs;
   for (const std::string& name : options.algorithms)
   {
-    if (name == "reference" || name.rfind("icet-", 0) == 0)
+    if (name == "reference" || isIceT(name))
     {
       configs.push_back({ name, {} }); // no options: IceT always sends sparse images
       continue;
@@ -412,10 +418,8 @@ int run(Communicator& comm, const BenchOptions& options)
       {
         if (frameCsv)
         {
-          // IceT does not say what entered the host.
           const Strategy& strategy = *strategies[a];
-          const bool iceT = configs[a].name.rfind("icet-", 0) == 0;
-          const std::string intoHost = iceT ? "" : std::to_string(strategy.summary().bytesIntoHost);
+          const std::string intoHost = isIceT(configs[a].name) ? "" : std::to_string(strategy.summary().bytesIntoHost);
           std::fprintf(frameCsv, "%s,%d,%d,%.6f,%.6e,%.6g,%016llx,%s,%s\n", name.c_str(), view, f, wallStart, seconds,
             maxAbsDifference(result.view(), expected.view()), (unsigned long long)imageChecksum(result.view()),
             nameOf(strategy.frameCompression()), intoHost.c_str());

@@ -76,7 +76,7 @@ def check_frames(rows, frames):
         if len(codecs) != 2 * VIEWS:
             fail(f"{label}: {len(codecs)} frame rows, expected {2 * VIEWS} (a warm-up and a timed frame a view)")
         allowed = {"off", "lz4", "zstd"} if compression == "auto" else {compression}
-        if compression == "auto" and codecs[:3] != ["off", "lz4", "zstd"] or not set(codecs) <= allowed:
+        if (compression == "auto" and codecs[:3] != ["off", "lz4", "zstd"]) or not set(codecs) <= allowed:
             fail(f"{label}: frame codecs {codecs}")
         for row in (r for r in rows if r["compression"] == compression):
             last = mine[2 * int(row["view"]) + 1]

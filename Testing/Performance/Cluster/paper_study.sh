@@ -4,9 +4,9 @@
 # auto, SLIC also with trimmed span ends and clipped footprints, and IceT's strategies, for several
 # node counts and image sizes. Writes one CSV per (nodes, size) under OUT, another of each rank's
 # phases (Figure 13), another of every frame (its codec: auto's choices), and the figures
-# (paper_figures.py). Root only (network namespaces). Progress
-# is printed as it goes, a line per view. First, outside the network, it counts the spans of every
-# (nodes, size) over 120 views for Figures 11 and 12 (slic-schedule-bench; spans-n*-s*.csv).
+# (paper_figures.py). Root only (network namespaces). Progress is printed as it goes, a line per
+# view. First, outside the network, it counts the spans of every (nodes, size) over 120 views for
+# Figures 11 and 12 (slic-schedule-bench; spans-n*-s*.csv).
 #
 #   paper_study.sh BUILD OUT [--quick] [--nodes "N ..."] [--sizes "S ..."] [--views V] [--frames F]
 #
