@@ -106,8 +106,8 @@ void CompressionChoice::updateChoice()
   const Compression fastest = fastestEstimated();
   if (!choiceMade_ || estimatedSeconds(fastest) < Hysteresis * estimatedSeconds(chosen_))
   {
-    // Its figures may come from frames that stalled (a study's run at 16 nodes kept frames
-    // uncompressed for 4 views after one such switch: Benchmarks.md, "Auto's choice").
+    // The codec left may have looked slow only through frames that stalled: running it again
+    // soon bounds a wrong switch to a few frames (Benchmarks.md, "Auto's choice").
     if (choiceMade_ && fastest != chosen_)
     {
       recheck_ = chosen_;
