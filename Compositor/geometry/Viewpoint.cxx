@@ -37,7 +37,13 @@ Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection)
   const Eigen::Vector4d eye = nullVectorOfRows(viewProjection, 0, 1, 3);
   Viewpoint viewpoint;
   const double scale = eye.head<3>().norm();
-  if (std::abs(eye.w()) > 1e-12 * scale)
+  // eye.w() is the determinant of the first three columns of rows 0, 1 and 3, zero when row 3 has
+  // no x, y or z (orthographic). It is compared with its bound, the product of those rows' lengths,
+  // so that the answer depends on neither the world's units nor its origin (against the eye's
+  // distance from the origin, an eye 1e12 units away passed for an orthographic view).
+  const double bound = viewProjection.block<1, 3>(0, 0).norm() * viewProjection.block<1, 3>(1, 0).norm() *
+    viewProjection.block<1, 3>(3, 0).norm();
+  if (std::abs(eye.w()) > 1e-12 * bound)
   {
     viewpoint.perspective = true;
     viewpoint.eye = eye.head<3>() / eye.w();

@@ -15,7 +15,8 @@ struct Viewpoint
 
 // The eye is the homogeneous point that maps to clip x = y = w = 0: the null vector of rows 0, 1
 // and 3 of the matrix. When its w is zero the projection is orthographic and the null vector is
-// the viewing direction, oriented so that depth (clip z) grows along it.
+// the viewing direction, oriented so that depth (clip z) grows along it. The test of w is
+// relative to the matrix's own rows, so scaling or moving the world does not change the answer.
 Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection);
 
 } // namespace slic

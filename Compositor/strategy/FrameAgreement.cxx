@@ -170,7 +170,9 @@ Eigen::Matrix4d matrixOf(const AgreementRecord& record)
 }
 
 // Everything below reads only the gathered records, so every rank reaches the same conclusions.
-void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDescription& frame, PreparedFrame& prepared)
+// Returns whether the frame's camera and bounds were agreed, problems or not: false where they
+// could not be (the description or the bounds disagree, or cannot be projected).
+bool agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDescription& frame, PreparedFrame& prepared)
 {
   const int ranks = int(records.size());
   Verdict& verdict = prepared.verdict;
@@ -195,7 +197,7 @@ void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
   if (verdict.has(Problem::DescriptionDisagreement) || verdict.has(Problem::HostOutOfRange) ||
     verdict.has(Problem::BoundsCountMismatch))
   {
-    return;
+    return false;
   }
   if (frame.boundsScope == FrameDescription::BoundsScope::EveryRank)
   {
@@ -213,7 +215,7 @@ void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
   if (verdict.has(Problem::NonFiniteBounds) || !agreed.viewProjection.allFinite() ||
     agreed.viewProjection.determinant() == 0.0)
   {
-    return; // the host reported its matrix; nothing can be projected
+    return false; // the host reported its matrix; nothing can be projected
   }
   // Each box as its owner rendered it, beyond its own near plane, must lie in front of the eye. Where
   // it does under the owner's own camera, the two cameras are different views.
@@ -240,6 +242,7 @@ void agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
       prepared.visibilityOrder.push_back(rank);
     }
   }
+  return true;
 }
 
 // The corners of the part of each box beyond either matrix's near plane, and the crossings of its
@@ -353,10 +356,13 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
   prepared.description = frame;
   prepared.layout = { local.format, frame.mode };
   prepared.visibilityOrder.clear();
+  prepared.orderPosition.clear();
   prepared.verdict = Verdict();
   prepared.deferred = ProblemSet();
-  agreeOnRecords(prepared.records, frame, prepared);
-  if (!prepared.verdict.isClean())
+  // A frame with problems still gets its camera checks and order positions: a caller may
+  // composite it through a strategy that tolerates them (the VTK layer's fallback to the
+  // reference), and a rank rendered for another view must fail that frame too.
+  if (!agreeOnRecords(prepared.records, frame, prepared))
   {
     return;
   }

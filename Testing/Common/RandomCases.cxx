@@ -110,7 +110,7 @@ Eigen::Matrix4d RandomCaseGenerator::randomCamera(
       }
       const Eigen::Vector3d d = randomDirection(axisAligned);
       return perspective(uniform(20.0, 120.0) * M_PI / 180.0, aspect, radius * uniform(0.001, 0.3), 4.0 * radius) *
-        lookAt(eye, eye + d, upFor(d));
+        lookAt(eye, eye + radius * d, upFor(d));
     }
     case 2:
     {
@@ -119,7 +119,7 @@ Eigen::Matrix4d RandomCaseGenerator::randomCamera(
       const Eigen::Vector3d eye = box.corner(uniformInt(0, 7));
       const Eigen::Vector3d d = randomDirection(axisAligned);
       return perspective(uniform(20.0, 120.0) * M_PI / 180.0, aspect, radius * uniform(0.001, 0.3), 4.0 * radius) *
-        lookAt(eye, eye + d, upFor(d));
+        lookAt(eye, eye + radius * d, upFor(d));
     }
     case 3:
     {
@@ -212,10 +212,16 @@ RandomCase RandomCaseGenerator::next(int64_t maxPixels)
   RandomCase c;
   size(maxPixels, c);
   Box domain;
-  const double s = std::exp(uniform(std::log(0.01), std::log(100.0)));
+  double s = std::exp(uniform(std::log(0.01), std::log(100.0)));
+  if (uniformInt(0, 4) == 0)
+  {
+    s = std::ldexp(s, uniformInt(-60, 75)); // any units of length: nanometres to astronomers' centimetres
+  }
+  // Now and then far from the origin for its size, as a tile of a map or a cut of a larger run is.
+  const double away = uniformInt(0, 4) == 0 ? std::pow(10.0, uniform(1.0, 6.0)) : 0.0;
   for (int a = 0; a < 3; ++a)
   {
-    domain.min[a] = uniform(-2.0, 2.0) * s;
+    domain.min[a] = (uniform(-2.0, 2.0) + away * uniform(-1.0, 1.0)) * s;
     domain.max[a] = domain.min[a] + uniform(0.2, 2.0) * s;
   }
   c.scale = (domain.max - domain.min).norm() + domain.min.norm();

@@ -230,6 +230,59 @@ TEST(CameraAgreement, AStaleCameraOnOneRankIsTheSameErrorEverywhereAndTheNextFra
   }
 }
 
+// A frame whose verdict holds only problems its caller tolerates (the VTK layer's fallback to the
+// reference tolerates a prop drawn outside its bounds) is still composited in visibility order,
+// from its first frame on, and still fails where a rank rendered another view.
+TEST(CameraAgreement, AFrameWithToleratedProblemsKeepsItsOrderAndItsCameraCheck)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  if (comm.size() < 2)
+  {
+    GTEST_SKIP() << "needs a rank besides the host";
+  }
+  ProblemSet tolerated;
+  tolerated.report(callerProblem(0));
+  const ProblemSet reported = comm.rank() == comm.size() - 1 ? tolerated : ProblemSet();
+  SceneFrame scene(comm, 64, 48, PixelFormat::RGBA8, 4, 0, 0);
+  FrameDescription stale = scene.frame;
+  if (comm.rank() == comm.size() - 1)
+  {
+    stale.viewProjection = rolled(scene.frame.viewProjection, 0.02); // about a degree
+  }
+  std::vector<Candidate> fresh = makeCandidates(comm, WithReference);
+  std::vector<Candidate> clean = makeCandidates(comm, WithReference);
+  for (size_t i = 0; i < fresh.size(); ++i)
+  {
+    Strategy& strategy = *fresh[i].strategy;
+    const std::string label = fresh[i].config.label();
+    Image expected = scene.result;
+    clean[i].strategy->composite(scene.frame, scene.local.view(), expected.view());
+    // The tolerated frame first, so that nothing is left from an earlier clean one.
+    Image tolerant = scene.result;
+    const PreparedFrame& prepared = strategy.agree(scene.frame, scene.local.view(), tolerant.view(), reported);
+    ASSERT_FALSE(prepared.verdict.isClean()) << label;
+    ASSERT_NO_THROW(strategy.compositeAgreed(prepared, scene.local.view(), tolerant.view(), tolerated)) << label;
+    if (comm.rank() == 0)
+    {
+      EXPECT_TRUE(sameColor(expected.view(), tolerant.view())) << label << ": not the clean frame's image";
+    }
+    std::string message;
+    try
+    {
+      const PreparedFrame& staleFrame = strategy.agree(stale, scene.local.view(), tolerant.view(), reported);
+      strategy.compositeAgreed(staleFrame, scene.local.view(), tolerant.view(), tolerated);
+    }
+    catch (const FrameError& error)
+    {
+      message = error.what();
+    }
+    EXPECT_NE(message.find("rendered for another view (first on rank " + std::to_string(comm.size() - 1) + ")"),
+      std::string::npos)
+      << label << ", rank " << comm.rank() << ": '" << message << "'";
+    EXPECT_EQ(ranksWithError(comm, message), uint64_t(comm.size())) << label;
+  }
+}
+
 TEST(CameraAgreement, DeviationIsMeasuredInPixelsOnTheVisibleCorners)
 {
   Box cube;

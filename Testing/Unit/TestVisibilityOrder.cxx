@@ -7,9 +7,32 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace slic;
 using namespace slic::testing;
+
+namespace
+{
+// Trial's decomposition of a domain near the origin, 1 to 40 blocks, and a camera for it at 24x24.
+struct OrderScene
+{
+  std::vector<Box> boxes;
+  Eigen::Matrix4d viewProjection;
+  std::string kind;
+};
+
+OrderScene orderScene(RandomCaseGenerator& generator, int trial)
+{
+  Box domain;
+  domain.min = Eigen::Vector3d(-1.0, -0.5, 0.2) * (1 + trial % 3);
+  domain.max = domain.min + Eigen::Vector3d(1.5, 2.0, 1.0);
+  OrderScene scene;
+  scene.boxes = generator.randomDecomposition(domain, 1 + trial % 40);
+  scene.viewProjection = generator.randomCamera(scene.boxes, domain, 24, 24, scene.kind);
+  return scene;
+}
+} // namespace
 
 TEST(VisibilityOrder, AgreesWithEntryDepthsAlongRaysForRandomDecompositions)
 {
@@ -17,14 +40,11 @@ TEST(VisibilityOrder, AgreesWithEntryDepthsAlongRaysForRandomDecompositions)
   int64_t orderedPairs = 0;
   for (int trial = 0; trial < 3000; ++trial)
   {
-    Box domain;
-    domain.min = Eigen::Vector3d(-1.0, -0.5, 0.2) * (1 + trial % 3);
-    domain.max = domain.min + Eigen::Vector3d(1.5, 2.0, 1.0);
-    const int blocks = 1 + trial % 40;
-    const std::vector<Box> boxes = generator.randomDecomposition(domain, blocks);
-    std::string kind;
+    const OrderScene scene = orderScene(generator, trial);
+    const std::vector<Box>& boxes = scene.boxes;
+    const std::string& kind = scene.kind;
     const int size = 24;
-    const Eigen::Matrix4d vp = generator.randomCamera(boxes, domain, size, size, kind);
+    const Eigen::Matrix4d& vp = scene.viewProjection;
     std::vector<int> order;
     ASSERT_TRUE(visibilityOrder(boxes, viewpointOf(vp), order)) << "trial " << trial << ", " << kind;
     ASSERT_EQ(order.size(), boxes.size());
@@ -62,6 +82,42 @@ TEST(VisibilityOrder, AgreesWithEntryDepthsAlongRaysForRandomDecompositions)
     }
   }
   EXPECT_GT(orderedPairs, 100000);
+}
+
+// Scaling the world by a power of two, and the matrix by its inverse, changes no clip coordinate
+// and rounds nothing, so the order must not change: not for astronomers' centimetres (2^75, about
+// 4e22) nor for nanometres. A test of the eye against its distance from the origin once took
+// every perspective camera past 1e12 units for an orthographic one.
+TEST(VisibilityOrder, IsTheSameInAnyUnitsOfLength)
+{
+  RandomCaseGenerator generator(1003);
+  int scaled = 0;
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    const OrderScene scene = orderScene(generator, trial);
+    std::vector<int> order;
+    const Viewpoint viewpoint = viewpointOf(scene.viewProjection);
+    ASSERT_TRUE(visibilityOrder(scene.boxes, viewpoint, order)) << "trial " << trial << ", " << scene.kind;
+    for (const int exponent : { -60, -30, 30, 45, 75 })
+    {
+      const double factor = std::ldexp(1.0, exponent);
+      std::vector<Box> scaledBoxes = scene.boxes;
+      for (Box& box : scaledBoxes)
+      {
+        box.min *= factor;
+        box.max *= factor;
+      }
+      Eigen::Matrix4d scaledVp = scene.viewProjection;
+      scaledVp.leftCols<3>() /= factor;
+      const Viewpoint scaledViewpoint = viewpointOf(scaledVp);
+      ASSERT_EQ(scaledViewpoint.perspective, viewpoint.perspective) << "trial " << trial << ", 2^" << exponent;
+      std::vector<int> scaledOrder;
+      ASSERT_TRUE(visibilityOrder(scaledBoxes, scaledViewpoint, scaledOrder)) << "trial " << trial;
+      ASSERT_EQ(scaledOrder, order) << "trial " << trial << ", " << scene.kind << ", world scaled by 2^" << exponent;
+      ++scaled;
+    }
+  }
+  EXPECT_EQ(scaled, 10000);
 }
 
 TEST(VisibilityOrder, EmptyBoxesComeLastAndOverlapsHaveNoOrder)
