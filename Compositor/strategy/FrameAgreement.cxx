@@ -116,9 +116,11 @@ void checkOwnDescription(const FrameDescription& frame, int ranks, ProblemSet& p
   {
     problems.report(Problem::HostOutOfRange);
   }
-  if (frame.marginPixels < 0)
+  // The footprints dilate in int32 coordinates: the image's side plus twice the margin must fit.
+  const int64_t widest = int64_t{ std::max(frame.width, frame.height) } + 2 * int64_t{ frame.marginPixels } + 2;
+  if (frame.marginPixels < 0 || widest > std::numeric_limits<int32_t>::max())
   {
-    problems.report(Problem::NegativeMargin);
+    problems.report(Problem::MarginOutOfRange);
   }
 }
 

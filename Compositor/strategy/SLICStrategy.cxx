@@ -163,32 +163,34 @@ void SLICStrategy::finishAfterFailure(
     return;
   }
   Communicator& comm = communicator();
-  const bool receivesPosted = progress_.receivesPosted;
-  if (!receivesPosted)
+  const int receiveSlots = 2 * comm.size();
+  // Empty messages need no send buffers, and they may be what failed. The receive buffers go too
+  // when no receive points into them, so that the peers' messages can be received and dropped.
+  for (std::vector<uint8_t>* buffer : { &pieceSendBuffer_, &resultSendBuffer_, &blendScratch_ })
   {
-    // Only the plan: the buffers may be what failed, and empty messages need none. What was
-    // allocated goes back, so that the peers' messages can be received and dropped.
-    for (std::vector<uint8_t>* buffer :
-      { &pieceSendBuffer_, &pieceReceiveBuffer_, &resultSendBuffer_, &resultReceiveBuffer_, &blendScratch_ })
-    {
-      std::vector<uint8_t>().swap(*buffer);
-    }
-    computeSchedule(frame);
+    std::vector<uint8_t>().swap(*buffer);
+  }
+  if (progress_.receivesPostedTo == 0)
+  {
+    std::vector<uint8_t>().swap(pieceReceiveBuffer_);
+    std::vector<uint8_t>().swap(resultReceiveBuffer_);
+    computeSchedule(frame); // only the plan: the failure may have come before it
     hostRank_ = frame.description.hostRank;
     planSLICExchange(
       schedule(), comm.rank(), hostRank_, comm.size(), options_.assignment, codec_, frame.orderPosition, plan_);
   }
   postPieces(Payload::Empty);
   postResult(frame, Payload::Empty);
-  for (int rank = 0; rank < comm.size() && !receivesPosted; ++rank)
+  // The peers' messages whose receives were not posted are received and dropped; the others are
+  // waited for below, into the buffers they were posted with.
+  for (int slot = progress_.receivesPostedTo; slot < receiveSlots; ++slot)
   {
-    if (plan_.pieceReceiveCapacity[size_t(rank)] > 0)
+    const int rank = slot / 2;
+    const bool pieces = slot % 2 == 0;
+    const size_t capacity = (pieces ? plan_.pieceReceiveCapacity : plan_.resultReceiveCapacity)[size_t(rank)];
+    if (capacity > 0)
     {
-      comm.discardReceiveUpTo(rank, tags::SLICPieces, plan_.pieceReceiveCapacity[size_t(rank)], compressor_);
-    }
-    if (plan_.resultReceiveCapacity[size_t(rank)] > 0)
-    {
-      comm.discardReceiveUpTo(rank, tags::SLICResults, plan_.resultReceiveCapacity[size_t(rank)], compressor_);
+      comm.discardReceiveUpTo(rank, pieces ? tags::SLICPieces : tags::SLICResults, capacity, compressor_);
     }
   }
   comm.waitAll(pieceReceives_);
@@ -298,9 +300,12 @@ void SLICStrategy::planExchange(const PreparedFrame& frame)
   slices_.assign(plan_.sliceCount, {});
 }
 
+// Slot by slot, each recorded once posted, so that a rank failing part-way drops only the
+// messages it has no receive for (finishAfterFailure).
 void SLICStrategy::postReceives()
 {
   Communicator& comm = communicator();
+  pieceMessageSender_.reserve(size_t(comm.size())); // no allocation once a receive is posted
   for (int rank = 0; rank < comm.size(); ++rank)
   {
     if (plan_.pieceReceiveCapacity[rank] > 0)
@@ -311,14 +316,15 @@ void SLICStrategy::postReceives()
       pieceMessageSender_.resize(size_t(message) + 1);
       pieceMessageSender_[size_t(message)] = rank;
     }
+    progress_.receivesPostedTo = 2 * rank + 1;
     if (plan_.resultReceiveCapacity[rank] > 0)
     {
       comm.postCompressedReceiveUpTo(resultReceives_, rank, tags::SLICResults,
         resultReceiveBuffer_.data() + resultReceiveOffset_[rank], plan_.resultReceiveCapacity[rank],
         &resultReceived_[rank], compressor_);
     }
+    progress_.receivesPostedTo = 2 * rank + 2;
   }
-  progress_.receivesPosted = true;
 }
 
 // The host's message first, so that the spans with no overlap travel while compositors blend. From

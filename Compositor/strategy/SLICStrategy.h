@@ -55,8 +55,8 @@ private:
   struct Progress
   {
     bool geometryChecked = false;
-    bool receivesPosted = false;
-    int piecesPostedTo = 0; // pieces to every rank below this one are posted
+    int receivesPostedTo = 0; // receive slots (2 * rank + 0 for pieces, + 1 for results) below are posted
+    int piecesPostedTo = 0;   // pieces to every rank below this one are posted
     bool resultPosted = false;
   };
   struct GeometryRecord

@@ -22,7 +22,8 @@ const char* describeCore(Problem problem)
       return "the frame must hold one box per rank (or, with BoundsScope::ThisRank, this rank's box alone)";
     case Problem::NonFiniteBounds: return "a rank's bounds have a NaN or infinite value";
     case Problem::HostOutOfRange: return "the host rank is outside the communicator";
-    case Problem::NegativeMargin: return "the footprint margin must not be negative";
+    case Problem::MarginOutOfRange:
+      return "the footprint margin must be at least 0 and at most (2^31 - 3 - the image's larger side) / 2 pixels";
     case Problem::NearPlaneBehindEye:
       return "the camera's near plane is not in front of the eye: a rank's block beyond its near plane reaches "
              "behind the host camera's eye (w <= 0)";

@@ -25,7 +25,7 @@ enum class Problem : uint8_t
   BoundsCountMismatch,
   NonFiniteBounds,
   HostOutOfRange,
-  NegativeMargin,
+  MarginOutOfRange,
   NearPlaneBehindEye,
   OverlappingBounds,
   BadResultBuffer,

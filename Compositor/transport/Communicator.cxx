@@ -52,12 +52,26 @@ void Communicator::postReceive(RequestSet& set, int source, int tag, void* data,
   traffic_.bytesReceived += bytes;
 }
 
+// Room for a message of `chunks` requests, so that posting it cannot throw part-way: a message is
+// posted whole or not at all, and a rank that fails knows which of its peers' messages it still owes.
+void Communicator::reserveChunks(RequestSet& set, size_t chunks)
+{
+  const size_t requests = set.requests_.size() + chunks;
+  set.requests_.reserve(requests);
+  set.receivedBytes_.reserve(requests);
+  set.messageOf_.reserve(requests);
+  set.completed_.reserve(requests);
+  set.chunksLeft_.reserve(set.chunksLeft_.size() + 1);
+  set.compressedOf_.reserve(set.compressedOf_.size() + 1);
+}
+
 int Communicator::startMessage(RequestSet& set, size_t chunks)
 {
   if (chunks == 0)
   {
     return -1;
   }
+  reserveChunks(set, chunks);
   set.chunksLeft_.push_back(uint32_t(chunks));
   set.compressedOf_.push_back(-1);
   return int(set.chunksLeft_.size() - 1);
@@ -80,7 +94,7 @@ void Communicator::postSendChunks(
     throw std::runtime_error("SLIC: a send could not be posted (injected test fault)");
   }
   const char* base = static_cast<const char*>(data);
-  const int message = startMessage(set, chunkCount(capacity));
+  const int message = startMessage(set, chunkCount(capacity)); // the last that can throw
   for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
   {
     const size_t start = std::min(bytes, chunk * ChunkBytes);
@@ -143,12 +157,16 @@ int Communicator::postCompressedReceiveUpTo(RequestSet& set, int source, int tag
 
 int Communicator::postReceiveUpTo(RequestSet& set, int source, int tag, void* data, size_t capacity, size_t* received)
 {
+  if (receivesBeforeFailure_ >= 0 && receivesBeforeFailure_-- == 0)
+  {
+    throw std::runtime_error("SLIC: a receive could not be posted (injected test fault)");
+  }
   char* cursor = static_cast<char*>(data);
   if (received)
   {
     *received = 0;
   }
-  const int message = startMessage(set, chunkCount(capacity));
+  const int message = startMessage(set, chunkCount(capacity)); // the last that can throw
   for (size_t chunk = 0, chunks = chunkCount(capacity); chunk < chunks; ++chunk)
   {
     const size_t length = std::min(ChunkBytes, capacity - chunk * ChunkBytes);

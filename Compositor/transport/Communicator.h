@@ -118,6 +118,8 @@ public:
   // Test-only: once this rank has posted `sends` more sends, the next post throws instead, as a
   // failure part-way through an exchange would. Negative: never.
   void setFailSendPostAfter(int sends) { sendsBeforeFailure_ = sends; }
+  // Test-only: the same for posting receives (a staging buffer that cannot be allocated).
+  void setFailReceivePostAfter(int receives) { receivesBeforeFailure_ = receives; }
 
   // Messages at or above this size travel as several MPI messages with the same tag.
   static constexpr size_t ChunkBytes = size_t{ 1 } << 30;
@@ -125,6 +127,7 @@ public:
 private:
   void postSendChunks(RequestSet& set, int destination, int tag, const void* data, size_t bytes, size_t capacity);
   int startMessage(RequestSet& set, size_t chunks);
+  static void reserveChunks(RequestSet& set, size_t chunks);
   bool completeRequest(RequestSet& set, size_t request, const MPI_Status& status);
   void clear(RequestSet& set);
 
@@ -135,6 +138,7 @@ private:
   bool truncateNextBoundedReceive_ = false;
   std::vector<uint8_t> discarded_; // what discardReceiveUpTo received
   int sendsBeforeFailure_ = -1;
+  int receivesBeforeFailure_ = -1;
 };
 
 } // namespace slic

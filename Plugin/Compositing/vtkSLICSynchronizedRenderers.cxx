@@ -111,28 +111,30 @@ bool vtkSLICSynchronizedRenderers::FootprintRectangle(const int viewport[4], int
   {
     return false;
   }
-  vtkCamera* camera = this->Renderer->GetActiveCamera();
-  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  // The matrix and size the compositer schedules with: under a magnified screenshot's tiles the
+  // camera is the tile's, and the window's display coordinates are the whole magnified image's,
+  // so the renderer's WorldToDisplay would put the rectangle elsewhere.
+  const double size[2] = { double(viewport[2] - viewport[0] + 1), double(viewport[3] - viewport[1] + 1) };
+  vtkMatrix4x4* viewProjection =
+    this->Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(this->Renderer->GetTiledAspectRatio(), -1, 1);
   double low[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, high[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (int corner = 0; corner < 8; ++corner)
   {
     const double point[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + (corner >> 2)], 1.0 };
-    const double depth = view->MultiplyDoublePoint(point)[2];
-    if (!camera->GetParallelProjection() && !(depth < 0.0))
+    double clip[4];
+    viewProjection->MultiplyPoint(point, clip);
+    if (!(clip[3] > 0.0))
     {
       return false; // at or behind the eye: the box's projection is not bounded by its corners'
     }
-    this->Renderer->SetWorldPoint(point[0], point[1], point[2], 1.0);
-    this->Renderer->WorldToDisplay();
-    const double* display = this->Renderer->GetDisplayPoint();
     for (int axis = 0; axis < 2; ++axis)
     {
-      low[axis] = std::min(low[axis], display[axis] - viewport[axis]);
-      high[axis] = std::max(high[axis], display[axis] - viewport[axis]);
+      const double pixel = (clip[axis] / clip[3] + 1.0) * 0.5 * size[axis];
+      low[axis] = std::min(low[axis], pixel);
+      high[axis] = std::max(high[axis], pixel);
     }
   }
   const double pad = std::max(slic->GetMarginPixels(), 0) + RectanglePadding;
-  const double size[2] = { double(viewport[2] - viewport[0] + 1), double(viewport[3] - viewport[1] + 1) };
   for (int axis = 0; axis < 2; ++axis)
   {
     rectangle[2 * axis] = int(std::min(std::max(std::floor(low[axis]) - pad, 0.0), size[axis]));
@@ -147,6 +149,8 @@ void vtkSLICSynchronizedRenderers::CaptureRectangle(const int viewport[4], const
 {
   const int width = viewport[2] - viewport[0] + 1, height = viewport[3] - viewport[1] + 1;
   this->Image.Resize(width, height, 4);
+  // Resize keeps a larger array when the image shrinks; the compositer counts the array's pixels.
+  this->Image.GetRawPtr()->SetNumberOfTuples(vtkIdType(width) * height);
   unsigned char* image = this->Image.GetRawPtr()->GetPointer(0);
   const int columns = std::max(rectangle[1] - rectangle[0], 0);
   const int first = columns > 0 ? rectangle[2] : height, last = columns > 0 ? std::max(rectangle[3], first) : height;

@@ -75,8 +75,10 @@ std::vector<BadCase> badCases()
       [](Inputs& in, int, int) { in.frame.hostRank = -1; } },
     { "a host rank past the last", "the host rank is outside the communicator",
       [](Inputs& in, int, int ranks) { in.frame.hostRank = ranks; } },
-    { "a negative margin", "the footprint margin must not be negative",
+    { "a negative margin", "the footprint margin must be at least 0 and at most (2^31 - 3",
       [](Inputs& in, int, int) { in.frame.marginPixels = -1; } },
+    { "a margin past int32 with the image's side", "the footprint margin must be at least 0 and at most (2^31 - 3",
+      [](Inputs& in, int, int) { in.frame.marginPixels = std::numeric_limits<int>::max(); } },
     { "the last rank's camera is another view", "camera differs from the host's",
       [](Inputs& in, int rank, int ranks) { in.frame.viewProjection(0, 0) *= rank == ranks - 1 ? 1.05 : 1.0; }, 2 },
     { "the last rank's bounds differ", "ranks disagree about the ranks' bounds",
@@ -158,11 +160,18 @@ TEST(BadInput, AMessageThatDoesNotDecodeIsTheSameErrorEverywhereAndTheNextFrameW
   }
 }
 
-// A rank that throws part-way through the exchange (here: a send it cannot post, the first or a
-// later one) still posts every message its peers wait for and completes every request. Every rank
-// then raises the same error, naming that rank, and the next frame is right. Under the sanitizers
-// this also shows that no request outlives its buffer.
-TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
+namespace
+{
+// Which post fails on the victim rank, after `count` good ones (negative: none fails).
+using ArmFault = void (Communicator::*)(int);
+
+// A rank that throws part-way through the exchange (a send or a receive it cannot post, the first
+// or a later one) still posts every message its peers wait for, drops only the messages it had no
+// receive for, and completes every request. Every rank then raises the same error, naming that
+// rank, and the next frame is right. Under the sanitizers this also shows that no request outlives
+// its buffer. With `sendsRequired`, a victim other than the host failing at its first post must
+// fail the frame (it has a message to send).
+void expectAFailurePartWayIsEveryRanksError(ArmFault arm, const char* posts, bool sendsRequired)
 {
   Communicator comm(MPI_COMM_WORLD);
   if (comm.size() < 2)
@@ -177,11 +186,11 @@ TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
     candidate.strategy->composite(scene.frame, scene.local.view(), expected.view());
     for (const int victim : { 0, comm.size() - 1 })
     {
-      for (const int sendsBefore : { 0, 1, 2 })
+      for (const int before : { 0, 1, 2, 3 })
       {
         const std::string what = candidate.config.label() + ", rank " + std::to_string(victim) + " failing after " +
-          std::to_string(sendsBefore) + " sends";
-        comm.setFailSendPostAfter(comm.rank() == victim ? sendsBefore : -1);
+          std::to_string(before) + " " + posts;
+        (comm.*arm)(comm.rank() == victim ? before : -1);
         std::string message, detail;
         try
         {
@@ -192,10 +201,10 @@ TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
           message = error.what();
           detail = error.detail();
         }
-        comm.setFailSendPostAfter(-1);
+        (comm.*arm)(-1);
         const uint64_t failed = ranksWithError(comm, message);
         ASSERT_TRUE(failed == 0 || failed == uint64_t(comm.size())) << what;
-        if (victim != 0 && sendsBefore == 0)
+        if (sendsRequired && victim != 0 && before == 0)
         {
           EXPECT_EQ(failed, uint64_t(comm.size())) << what << ": every rank but the host sends";
         }
@@ -220,6 +229,19 @@ TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
       }
     }
   }
+}
+} // namespace
+
+TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
+{
+  expectAFailurePartWayIsEveryRanksError(&Communicator::setFailSendPostAfter, "sends", true);
+}
+
+// A rank that has posted some of its receives when the next one fails (a staging buffer it cannot
+// allocate) keeps the posted ones, and their buffers, until they complete.
+TEST(BadInput, ARankThatFailsPostingItsReceivesKeepsThePostedOnesAndTheNextFrameWorks)
+{
+  expectAFailurePartWayIsEveryRanksError(&Communicator::setFailReceivePostAfter, "receives", false);
 }
 
 TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)

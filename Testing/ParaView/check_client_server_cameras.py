@@ -97,13 +97,17 @@ def check_camera(checks, worst, args, case, views, bounds):
     for kind, view in views.items():
         states[kind] = rs.make_camera(view, case, bounds)
         paths[kind] = os.path.join(args.out, f"seed{case['seed']}-client_server-{case['index']}-{kind}.png")
-        simple.SaveScreenshot(paths[kind], view, ImageResolution=case["size"])
+        view.ViewSize = case["size"]
+        simple.SaveScreenshot(paths[kind], view, ImageResolution=case["resolution"])
     problems = rs.statistics_problems(views["SLICRenderView"])
     stats = pv_scene.statistics(views["SLICRenderView"])
     load = pv_scene.image_difference.load_png
     reference = load(paths["RenderView"])
-    # A camera that looks away from the volume sees nothing, and then nothing is sent, rightly.
-    shows_data = bool((abs(reference - reference[0]) > 16).any())
+    # A camera that looks away from the volume sees nothing, and then nothing is sent, rightly. A
+    # magnified screenshot is rendered in tiles, and the statistics are the last tile's, which may
+    # show nothing.
+    tiled = any(r > s for r, s in zip(case["resolution"], case["size"]))
+    shows_data = bool((abs(reference - reference[0]) > 16).any()) and not tiled
     if stats["parallel"] != 1 or (stats["bytes"] <= 0 and shows_data):
         problems.append(f"the server's ranks did not composite ({stats['bytes']} bytes sent)")
     if states["RenderView"] != states["SLICRenderView"]:

@@ -14,7 +14,9 @@ that agrees with the rebuilt ones only to rounding, and that must not break the 
 
 How: every case builds the same camera in a RenderView and in a SLICRenderView showing the same
 scene (the same start, the same operations: both cameras must come out bit-identical), saves both
-screenshots at the view size and compares them: at most 0.1% of pixels may differ by more than
+screenshots and compares them. Nearly half the cases save at another resolution than the view's
+(random_scenes.screenshot_resolution): magnified, which ParaView renders in tiles with a camera of
+their own, shrunk, or of another aspect. The comparison: at most 0.1% of pixels may differ by more than
 16 levels, and the SLIC view must report no compositing error (nor, where the plugin has its
 FootprintCheck, any pixel outside the footprints). Odd cases of the single-pair scenes run with
 the check off, where each rank reads back only its footprint's rectangle. A camera the other ranks would rebuild as
@@ -107,9 +109,10 @@ def make_case(seed, scene, index, offset):
 
 # -- images ---------------------------------------------------------------------------------------
 
-def save(view, path, size):
-    view.ViewSize = size
-    simple.SaveScreenshot(path, view, ImageResolution=size)
+def save(view, path, case):
+    """The view at the case's size, saved at its resolution (random_scenes.screenshot_resolution)."""
+    view.ViewSize = case["size"]
+    simple.SaveScreenshot(path, view, ImageResolution=case.get("resolution", case["size"]))
     return path
 
 
@@ -231,9 +234,9 @@ def check_against_twin(results, case, icet, slic, bounds):
     # (vtkSLICSynchronizedRenderers), and the comparison with RenderView proves nothing was lost.
     slic.FootprintCheck = 0 if case["index"] % 2 else 1
     reference = rs.make_camera(icet, case, bounds)
-    reference_path = save(icet, path_for(results, case, "icet"), case["size"])
+    reference_path = save(icet, path_for(results, case, "icet"), case)
     state = rs.make_camera(slic, case, bounds)
-    slic_path = save(slic, path_for(results, case, "slic"), case["size"])
+    slic_path = save(slic, path_for(results, case, "slic"), case)
     if results.same_cameras(case, reference, state):
         results.compare(case, slic_path, reference_path, rs.statistics_problems(slic))
 
@@ -252,9 +255,9 @@ def run_two_views(results, pair, sources, cases):
         states = [(rs.make_camera(p.icet, camera, p.bounds), rs.make_camera(p.slic, camera, p.bounds))
                   for p, camera in zip(pairs, cameras)]
         for which, (p, camera) in enumerate(zip(pairs, cameras)):
-            slic_path = save(p.slic, path_for(results, camera, f"slic{which}"), camera["size"])
+            slic_path = save(p.slic, path_for(results, camera, f"slic{which}"), camera)
             problems = rs.statistics_problems(p.slic)
-            icet_path = save(p.icet, path_for(results, camera, f"icet{which}"), camera["size"])
+            icet_path = save(p.icet, path_for(results, camera, f"icet{which}"), camera)
             if results.same_cameras(camera, *states[which]):
                 results.compare(camera, slic_path, icet_path, problems)
     simple.RemoveLayout(layout)
@@ -273,13 +276,16 @@ def run_interactive(results, pair, sources, cases):
     view.UseInteractiveRenderingForScreenshots = 1
     simple.Render(view)
     for case in cases:
-        case = results.settle(view, case, bounds)
+        # At the view's size: a magnified screenshot renders its tiles on the driving rank with an
+        # aspect from the tile and the reduced viewport that the other ranks do not share, which
+        # SLIC reports as a camera that differs (Design.md, Known gaps).
+        case = dict(results.settle(view, case, bounds), resolution=case["size"])
         rs.make_camera(view, case, bounds)
         paths, problems = {}, []
         for algorithm in ("DirectSend", "SLIC"):
             view.CompositingAlgorithm = algorithm
             view.InteractiveRender()
-            paths[algorithm] = save(view, path_for(results, case, algorithm), case["size"])
+            paths[algorithm] = save(view, path_for(results, case, algorithm), case)
             problems += [f"{algorithm}: {p}" for p in rs.statistics_problems(view)]
         results.compare(case, paths["SLIC"], paths["DirectSend"], problems, against="DirectSend")
     view.UseInteractiveRenderingForScreenshots = 0

@@ -57,7 +57,23 @@ def camera_case(seed, scene, index, kind, size, variant=0):
         case["moves"] = random_moves(rng, 0, 2, ["Roll", "Pitch", "Yaw", "Zoom"])
     else:
         case["moves"] = random_moves(rng, 1, 3) if kind in ("moves", "parallel") else random_moves(rng, 0, 2)
+    case["resolution"] = screenshot_resolution(rng, size)
     return case
+
+
+def screenshot_resolution(rng, size):
+    """The screenshot's ImageResolution: often the view's size; else larger (ParaView renders it in
+    tiles, each with its own camera), smaller, or of another aspect. Views of 1024 only shrink, to
+    keep the renders short."""
+    draw = rng.random()
+    grow = max(size) < 1024
+    factors = [0.55, 0.8, 1.5, 2.0, 2.6] if grow else [0.55, 0.8]
+    if draw < 0.55:
+        return list(size)
+    if draw < 0.85:
+        factor = rng.choice(factors)
+        return [max(16, round(factor * s)) for s in size]
+    return [max(16, round(rng.choice(factors) * s)) for s in size]
 
 
 def describe(case):
@@ -67,8 +83,10 @@ def describe(case):
     detail = extra.get(case["kind"], lambda: "")()
     moves = ", ".join(f"{name}({value})" for name, value in case["moves"]) or "no moves"
     variant = f", variant {case['variant']}" if case.get("variant") else ""
+    resolution = case.get("resolution", case["size"])
+    saved = f" saved at {resolution[0]}x{resolution[1]}" if resolution != case["size"] else ""
     return (f"seed {case['seed']} {case['scene']} case {case['index']}{variant} ({case['kind']}, "
-            f"{case['size'][0]}x{case['size'][1]}, from azimuth {case['azimuth']} elevation {case['elevation']}"
+            f"{case['size'][0]}x{case['size'][1]}{saved}, from azimuth {case['azimuth']} elevation {case['elevation']}"
             f"{'; ' + detail if detail else ''}; {moves})")
 
 
