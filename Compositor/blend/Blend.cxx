@@ -62,7 +62,7 @@ void keepNearest(PixelFormat format, uint8_t* color, float* depth, const uint8_t
   for (size_t i = 0; i < count; ++i)
   {
     const bool nearer = otherDepth[i] < depth[i] ||
-      (otherDepth[i] == depth[i] && std::memcmp(otherColor + i * pixelBytes, color + i * pixelBytes, pixelBytes) < 0);
+      (otherDepth[i] == depth[i] && std::memcmp(otherColor + i * pixelBytes, color + i * pixelBytes, pixelBytes) > 0);
     if (nearer)
     {
       depth[i] = otherDepth[i];

@@ -20,8 +20,10 @@ constexpr uint32_t divideBy255Rounded(uint32_t x)
 void blendOver(PixelFormat format, const uint8_t* front, const uint8_t* back, uint8_t* out, size_t count);
 
 // Keeps, per pixel, whichever of (color, depth) and (otherColor, otherDepth) is nearer; on equal
-// depths, the one whose colour bytes compare lower. The tie rule makes the merge commutative and
-// associative, so every strategy, in whatever order it merges, gives the same bits.
+// depths, the one whose colour bytes compare higher. The tie rule makes the merge commutative and
+// associative, so every strategy, in whatever order it merges, gives the same bits; and since
+// background's colour bytes are all zero, the lowest, background never wins a tie, so leaving it
+// out (active-pixel encoding) is exact even against colour at the far depth.
 // Results go to (color, depth).
 void keepNearest(PixelFormat format, uint8_t* color, float* depth, const uint8_t* otherColor,
   const float* otherDepth, size_t count);

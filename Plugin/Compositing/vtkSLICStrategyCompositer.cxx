@@ -2,15 +2,23 @@
 
 #include "strategy/Strategy.h"
 
+#include "vtkActor.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSetMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkMath.h"
 #include "vtkMPICommunicator.h"
 #include "vtkMPI.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindow.h"
@@ -41,6 +49,7 @@ static_assert(int(slic::Compression::LZ4) == vtkSLICStrategyCompositer::COMPRESS
 const slic::Problem OutOfMemory = slic::callerProblem(6);
 const slic::Problem DrawnOutsideBounds = slic::callerProblem(7);
 const slic::Problem NoMemoryForRGBA = slic::callerProblem(8);
+const slic::Problem WiderThanMargin = slic::callerProblem(9);
 
 const char* describe(slic::Problem problem)
 {
@@ -57,6 +66,8 @@ const char* describe(slic::Problem problem)
     "the host could not allocate the final image",
     "a rank drew data that its bounds do not hold (a visible prop outside LocalBounds, or SetDrawsOutsideBounds)",
     "a rank could not allocate the RGBA copy of its RGB pBuf",
+    "a rank draws points or lines more than twice MarginPixels wide, whose pixels reach past its "
+    "footprint (raise MarginPixels to half the widest PointSize or LineWidth)",
   };
   const int index = int(problem) - int(slic::Problem::FirstCaller);
   return index >= 0 && index < int(std::size(texts)) ? texts[index] : nullptr;
@@ -68,7 +79,55 @@ slic::ProblemSet problemsTheReferenceAvoids()
   slic::ProblemSet set = slic::problemsAnotherStrategyAvoids();
   set.report(BadOption);
   set.report(DrawnOutsideBounds);
+  set.report(WiderThanMargin);
   return set;
+}
+
+// Whether data holds cells drawn as points (vertices) or as lines whatever the representation.
+struct PointAndLineCells
+{
+  bool points = false;
+  bool lines = false;
+};
+
+void addPointAndLineCells(vtkDataObject* data, PointAndLineCells& cells)
+{
+  if (auto* poly = vtkPolyData::SafeDownCast(data))
+  {
+    cells.points = cells.points || poly->GetNumberOfVerts() > 0;
+    cells.lines = cells.lines || poly->GetNumberOfLines() > 0;
+  }
+  else if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> leaf;
+    leaf.TakeReference(composite->NewIterator());
+    for (leaf->InitTraversal(); !leaf->IsDoneWithTraversal(); leaf->GoToNextItem())
+    {
+      addPointAndLineCells(leaf->GetCurrentDataObject(), cells);
+    }
+  }
+  else if (data)
+  {
+    cells.points = cells.lines = true; // a dataset mapper's surface can hold either
+  }
+}
+
+// The widest point or line the actor draws, in pixels; 0 where it draws only surfaces (or through
+// a mapper, such as a glyph mapper, whose bounds hold what it draws).
+double widestPointOrLine(vtkActor* actor)
+{
+  vtkMapper* mapper = actor->GetMapper();
+  if (!mapper || !(vtkPolyDataMapper::SafeDownCast(mapper) || vtkDataSetMapper::SafeDownCast(mapper)))
+  {
+    return 0.0;
+  }
+  vtkProperty* property = actor->GetProperty();
+  PointAndLineCells cells;
+  addPointAndLineCells(mapper->GetInputDataObject(0, 0), cells);
+  const int representation = property->GetRepresentation();
+  const bool points = cells.points || representation == VTK_POINTS || property->GetVertexVisibility();
+  const bool lines = cells.lines || representation == VTK_WIREFRAME || property->GetEdgeVisibility();
+  return std::max(points ? double(property->GetPointSize()) : 0.0, lines ? double(property->GetLineWidth()) : 0.0);
 }
 
 bool boundsSet(const double* b)
@@ -314,17 +373,52 @@ slic::Strategy* vtkSLICStrategyCompositer::Internals::CurrentStrategy(vtkSLICStr
 
 bool vtkSLICStrategyCompositer::DrawsOutsideLocalBounds()
 {
-  if (this->DrawsOutsideBounds)
+  return this->DrawsOutsideBounds || this->PropsOutsideLocalBounds() || this->DrawsWiderThanMargin();
+}
+
+// Whether the footprints rest on LocalBounds: without bounds, z-buffer mode stands for the whole
+// view frustum.
+bool vtkSLICStrategyCompositer::FootprintsRestOnBounds() const
+{
+  return this->Renderer && (this->OrderedCompositing || boundsSet(this->LocalBounds));
+}
+
+bool vtkSLICStrategyCompositer::PropsOutsideLocalBounds()
+{
+  if (!this->FootprintsRestOnBounds())
   {
-    return true;
-  }
-  if (!this->Renderer || (!this->OrderedCompositing && !boundsSet(this->LocalBounds)))
-  {
-    return false; // without bounds, z-buffer mode stands for the whole view frustum
+    return false;
   }
   double drawn[6];
   this->Renderer->ComputeVisiblePropBounds(drawn);
   return vtkMath::AreBoundsInitialized(drawn) && !boundsHold(this->LocalBounds, drawn);
+}
+
+bool vtkSLICStrategyCompositer::DrawsWiderThanMargin()
+{
+  if (!this->FootprintsRestOnBounds())
+  {
+    return false;
+  }
+  // A magnified screenshot's tiles may draw widths scaled up by the tile scale: count them so.
+  int tileScale[2] = { 1, 1 };
+  if (vtkWindow* window = this->Renderer->GetVTKWindow())
+  {
+    window->GetTileScale(tileScale);
+  }
+  const double widestHeld = 2.0 * std::max(this->MarginPixels, 0) / std::max({ tileScale[0], tileScale[1], 1 });
+  vtkPropCollection* props = this->Renderer->GetViewProps();
+  vtkCollectionSimpleIterator next;
+  props->InitTraversal(next);
+  while (vtkProp* prop = props->GetNextProp(next))
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    if (actor && actor->GetVisibility() && widestPointOrLine(actor) > widestHeld)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBuf)
@@ -365,9 +459,16 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
     problems.report(MissingDepth);
   }
   // Only SLIC's footprints rest on the bounds; the other strategies send every pixel.
-  if (slic::algorithmNamed(this->Algorithm) == slic::Algorithm::SLIC && this->DrawsOutsideLocalBounds())
+  if (slic::algorithmNamed(this->Algorithm) == slic::Algorithm::SLIC)
   {
-    problems.report(DrawnOutsideBounds);
+    if (this->DrawsOutsideBounds || this->PropsOutsideLocalBounds())
+    {
+      problems.report(DrawnOutsideBounds);
+    }
+    if (this->DrawsWiderThanMargin())
+    {
+      problems.report(WiderThanMargin);
+    }
   }
 
   const slic::FrameDescription& frame = in.DescribeFrame(*this, size);

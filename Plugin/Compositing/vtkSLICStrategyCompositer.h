@@ -160,13 +160,23 @@ public:
   ///@}
 
   /**
-   * Whether this rank draws outside its LocalBounds now: DrawsOutsideBounds, or a visible prop of
+   * Whether this rank draws outside its LocalBounds now: DrawsOutsideBounds, a visible prop of
    * the renderer whose bounds LocalBounds do not hold to rounding (geometry beside the volume,
-   * such as an outline of the whole data on one rank, or a prop moved by its own transform), in
-   * ordered mode or wherever LocalBounds are set. Checked on every frame; such a frame falls back
-   * as DrawsOutsideBounds says.
+   * such as an outline of the whole data on one rank, or a prop moved by its own transform), or
+   * points or lines drawn wider than the margin holds (DrawsWiderThanMargin), in ordered mode or
+   * wherever LocalBounds are set. Checked on every frame; such a frame falls back as
+   * DrawsOutsideBounds says.
    */
   bool DrawsOutsideLocalBounds();
+
+  /**
+   * Whether a visible actor draws points or lines more than twice MarginPixels wide (PointSize
+   * where it draws points, as sprites or spheres; LineWidth where it draws lines, as tubes too):
+   * their pixels reach past the footprint of their vertices by half that width, in pixels,
+   * whatever the camera (times the window's tile scale, in a magnified screenshot's tiles).
+   * Raising MarginPixels to half the widest brings SLIC back.
+   */
+  bool DrawsWiderThanMargin();
 
   ///@{
   /**
@@ -274,6 +284,8 @@ private:
   void operator=(const vtkSLICStrategyCompositer&) = delete;
 
   bool MakeCommunicator(vtkDataArray* pBuf);
+  bool FootprintsRestOnBounds() const;
+  bool PropsOutsideLocalBounds();
   void Composite(vtkDataArray* pBuf, vtkFloatArray* zBuf);
   std::array<int, 2> ImageSize(vtkIdType pixels) const;
   void Fail(vtkDataArray* pBuf, const std::string& error);

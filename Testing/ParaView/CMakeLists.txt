@@ -60,22 +60,28 @@ foreach(ranks 2 3 4 5)
     PASS_REGULAR_EXPRESSION "all checks passed" RUN_SERIAL ON ${skip})
 endforeach()
 
+# A client-server test: the script starts pvserver on `ranks` ranks and runs its own pvpython
+# client against it; the arguments after ranks are more test properties.
+function(slic_client_server_test name script ranks)
+  add_test(NAME paraview.client_server.${name}
+    COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script} --ranks ${ranks}
+            --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
+            --plugin ${plugin} --data ${ct} --out ${out}/client-server-${name})
+  set_tests_properties(paraview.client_server.${name} PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
+    RUN_SERIAL ON ${preflags_environment} ${skip} ${ARGN})
+endfunction()
+
 # The same cameras moved through a pvpython client's vtkCamera, on pvserver with 4 ranks.
-add_test(NAME paraview.client_server.random_cameras
-  COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server_cameras.py --ranks 4
-          --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
-          --plugin ${plugin} --data ${ct} --out ${out}/client-server-random-cameras)
-set_tests_properties(paraview.client_server.random_cameras PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-  RUN_SERIAL ON ${preflags_environment} ${skip})
+slic_client_server_test(random_cameras check_client_server_cameras.py 4)
 
 # Raw property values outside their domains, set through a pvpython client: every one of the 3
 # server ranks must print each refusal, and the view must keep its settings and its image.
-add_test(NAME paraview.client_server.refused_properties
-  COMMAND ${needs_display} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_client_server_properties.py --ranks 3
-          --mpiexec ${MPIEXEC_EXECUTABLE} --pvserver ${SLIC_PVSERVER} --pvpython ${SLIC_PVPYTHON}
-          --plugin ${plugin} --data ${ct} --out ${out}/client-server-refused-properties)
-set_tests_properties(paraview.client_server.refused_properties PROPERTIES LABELS paraview TIMEOUT 600 PROCESSORS 2
-  PASS_REGULAR_EXPRESSION "client-server properties: all checks passed" RUN_SERIAL ON ${preflags_environment} ${skip})
+slic_client_server_test(refused_properties check_client_server_properties.py 3
+  PASS_REGULAR_EXPRESSION "client-server properties: all checks passed")
+
+# A tiled display (pvserver --tdx=2): the SLIC view composites with IceT's tiles and says so once
+# on every server rank.
+slic_client_server_test(tile_display check_tile_display.py 2 PASS_REGULAR_EXPRESSION "tile display: all checks passed")
 
 # One pvserver rank killed with SIGKILL while a pvpython client renders: within 30 s the client
 # must be gone (its renders returned or raised) and so must every rank.

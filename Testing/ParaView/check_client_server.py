@@ -49,9 +49,9 @@ class ServerOutput(threading.Thread):
                 self.accepting.set()
 
 
-def start_server(args, port, mpiexec_options=()):
+def start_server(args, port, mpiexec_options=(), server_options=()):
     command = [args.mpiexec, "-n", str(args.ranks), *mpiexec_preflags(args.mpiexec), *mpiexec_options, args.pvserver,
-               f"--server-port={port}", "--force-offscreen-rendering"]
+               f"--server-port={port}", "--force-offscreen-rendering", *server_options]
     print("starting:", " ".join(command), flush=True)
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
@@ -93,6 +93,37 @@ def add_self_client_arguments(parser, ranks):
     parser.add_argument("--port", type=int, help="(with --client) the server's port")
 
 
+def run_self_client(args, port, script, extra=(), seconds=CLIENT_SECONDS):
+    """Runs script under pvpython as its own client (--client) against the server on port."""
+    return run_pvpython([args.pvpython, os.path.abspath(script), "--client", "--port", str(port), "--plugin",
+                         args.plugin, "--data", args.data, "--out", args.out, "--ranks", str(args.ranks), *extra],
+                        seconds)
+
+
+def parse_self_client(doc, ranks):
+    """The arguments of a self-client script whose docstring is doc."""
+    parser = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    add_self_client_arguments(parser, ranks)
+    return parser.parse_args()
+
+
+def report(failures, what):
+    """Prints the failures and the line ctest looks for; the exit status."""
+    for failure in failures:
+        print("FAILED:", failure, flush=True)
+    print(f"{what}: " + ("all checks passed" if not failures else f"{len(failures)} failure(s)"), flush=True)
+    return 1 if failures else 0
+
+
+def self_client_main(args, client, drive):
+    """A script that is both the driver and its own client: the client's checks under --client."""
+    os.makedirs(args.out, exist_ok=True)
+    if args.client:
+        client(args)
+        return 0
+    return drive(args)
+
+
 def wait_for_exit(server):
     try:
         return server.wait(timeout=SHUTDOWN_SECONDS)
@@ -100,12 +131,12 @@ def wait_for_exit(server):
         return None
 
 
-def run_with_server(args, client, mpiexec_options=()):
+def run_with_server(args, client, mpiexec_options=(), server_options=()):
     """Starts pvserver, runs client(port) for its status once the server accepts connections, and
     expects the server to exit cleanly after it; on any failure the server's process group is
     killed. Returns the failures and the server's output lines."""
     port = free_port()
-    server = start_server(args, port, mpiexec_options)
+    server = start_server(args, port, mpiexec_options, server_options)
     output = ServerOutput(server)
     output.start()
     failures = []

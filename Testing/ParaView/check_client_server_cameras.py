@@ -64,10 +64,7 @@ def client(args, seeds):
     from paraview import simple
     import pv_scene
     import random_scenes as rs
-    simple.Connect("localhost", args.port)
-    simple.LoadPlugin(args.plugin, remote=True)
-    simple.LoadPlugin(args.plugin, remote=False)
-    simple.GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0.0  # render on the server
+    pv_scene.connect(args.port, args.plugin)
     for seed in seeds:
         print(f"seed {seed}", flush=True)
     sources = rs.Sources(args.data)

@@ -19,7 +19,6 @@ driver (plain /usr/bin/python3) starts pvserver under mpiexec with --tag-output,
 of the server's output names its rank, runs itself under pvpython with --client, expects the
 server to exit cleanly, and then reads every rank's errors from the output. Every wait is bounded.
 """
-import argparse
 import os
 import re
 import sys
@@ -30,15 +29,12 @@ import check_client_server as cs  # noqa: E402 (its helpers; no ParaView needed 
 # (property, value): each outside its domain, as a script past the domain sends it.
 REFUSED = (("CompositingAlgorithm", 7), ("ActivePixelEncoding", 5), ("FootprintCheck", 3), ("AssignmentRule", 5),
            ("RadixK", 1), ("MarginPixels", -1), ("Compression", 7))
-CLIENT_SECONDS = 300
 # "[job,rank]<stderr>:" then vtkLogger's "ERR|" line, as mpiexec --tag-output prints it.
 REFUSAL = re.compile(r"^\[\d+,(\d+)\]<stderr>:.*ERR\|.*vtkSLICRenderView.*: (\w+ -?\d+) is not one of")
 
 
 def parse():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    cs.add_self_client_arguments(parser, ranks=3)
-    return parser.parse_args()
+    return cs.parse_self_client(__doc__, ranks=3)
 
 
 # -- the driver (/usr/bin/python3) ----------------------------------------------------------------
@@ -46,11 +42,7 @@ def parse():
 def drive(args):
     failures, lines = cs.run_with_server(args, lambda port: run_client(args, port), ["--tag-output"])
     failures += refusal_failures(lines, args.ranks)
-    for failure in failures:
-        print("FAILED:", failure, flush=True)
-    print("client-server properties: " + ("all checks passed" if not failures else f"{len(failures)} failure(s)"),
-          flush=True)
-    return 1 if failures else 0
+    return cs.report(failures, "client-server properties")
 
 
 def refusal_failures(lines, ranks):
@@ -71,9 +63,7 @@ def refusal_failures(lines, ranks):
 
 
 def run_client(args, port):
-    return cs.run_pvpython([args.pvpython, os.path.abspath(__file__), "--client", "--port", str(port), "--plugin",
-                            args.plugin, "--data", args.data, "--out", args.out, "--ranks", str(args.ranks)],
-                           CLIENT_SECONDS)
+    return cs.run_self_client(args, port, __file__)
 
 
 # -- the client (pvpython) ------------------------------------------------------------------------
@@ -81,10 +71,7 @@ def run_client(args, port):
 def client(args):
     from paraview import simple
     import pv_scene
-    simple.Connect("localhost", args.port)
-    simple.LoadPlugin(args.plugin, remote=True)
-    simple.LoadPlugin(args.plugin, remote=False)
-    simple.GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0.0  # render on the server
+    pv_scene.connect(args.port, args.plugin)
     reader = pv_scene.open_ct(args.data)
     reference = os.path.join(args.out, f"icet-ct-np{args.ranks}.png")
     for kind in ("RenderView", "SLICRenderView"):
@@ -104,14 +91,5 @@ def client(args):
     checks.finish()
 
 
-def main():
-    args = parse()
-    os.makedirs(args.out, exist_ok=True)
-    if args.client:
-        client(args)
-        return 0
-    return drive(args)
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(cs.self_client_main(parse(), client, drive))

@@ -23,8 +23,9 @@ the check off, where each rank reads back only its footprint's rectangle. A came
 another view (elevations past the view up) has no right image, RenderView's included: such a
 case is replaced by a variant drawn from its own seed (random_scenes.settle).
 
-Scenes: the CT volume, with an outline, with a slice, an opaque isosurface, translucent surfaces,
-an unstructured volume, a multiblock dataset, data on fewer ranks than processes, two SLIC views
+Scenes: the CT volume, with an outline, with a slice, with points and lines wider than the
+footprint margin, an opaque isosurface, translucent surfaces, an unstructured volume, a multiblock
+dataset, data on fewer ranks than processes, two SLIC views
 in one layout rendered alternately, and interactive renders with LOD and an image reduction
 factor of 2 (there against the same SLIC view with DirectSend, since IceT pastes a rounded size).
 Most views are 333x251; two cases are 1024x1024. At the end a table gives, per scene, the cases,
@@ -51,10 +52,10 @@ from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
 
 FIXED_SEEDS = (1, 20240607)
 BEYOND = 0.001  # the share of pixels that may differ by more than 16 levels
-# Cases per scene for every 36 (--cameras scales them, at least one each). A two_views case
-# places two cameras, one in each SLIC view: 40 cameras in the default 36 cases.
+# Cases per scene in the default run (--cameras N scales them by N / 36, rounded, at least one
+# each). A two_views case places two cameras, one in each SLIC view: 43 cameras in 39 cases.
 WEIGHTS = {"volume": 6, "outline": 3, "slice": 3, "contour": 4, "translucent": 3, "unstructured": 3,
-           "multiblock": 3, "fewer_ranks": 3, "two_views": 4, "interactive": 4}
+           "multiblock": 3, "fewer_ranks": 3, "glyphs": 3, "two_views": 4, "interactive": 4}
 SQUARE = {("volume", 1), ("contour", 2)}  # the few 1024x1024 cases
 
 
@@ -63,7 +64,7 @@ def parse():
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--data", required=True, help="ct.vti")
     parser.add_argument("--out", required=True)
-    parser.add_argument("--cameras", type=int, default=36, help="cases in all (36: CI; more for a benchmark)")
+    parser.add_argument("--cameras", type=int, default=36, help="36 runs each scene's weight in cases (CI); more scales them up")
     parser.add_argument("--seed", type=int, help="run every case with this seed")
     parser.add_argument("--scene", choices=sorted(WEIGHTS), help="only this scene")
     parser.add_argument("--case", type=int, help="with --scene: only this case")
@@ -90,7 +91,7 @@ def broadcast(value):
 def plan(args, seeds):
     """{scene: [camera case, ...]}: case k of a scene uses seeds[k % len(seeds)] and its kind
     cycles through random_scenes.KINDS from an offset per scene."""
-    scale = args.cameras / sum(WEIGHTS.values())
+    scale = args.cameras / 36
     cases = {}
     for offset, (scene, weight) in enumerate(WEIGHTS.items()):
         if args.scene and scene != args.scene:
@@ -136,16 +137,16 @@ class Results:
         self.worst = {}  # scene: {"cases", "share", "mean", "failed", "coverage"}
         self.clock = time.time()
 
-    def compare(self, case, slic_path, reference_path, problems, against="RenderView"):
+    def compare(self, case, slic_path, reference_path, problems, against="RenderView", beyond=BEYOND):
         """One comparison: the images, and what the SLIC view's statistics said."""
         if not self.root:
             return
         (_, a), (_, b) = rs.read_png(slic_path), rs.read_png(reference_path)
         mean, share = pv_scene.image_difference.difference(a, b)
-        ok = share <= BEYOND and not problems
+        ok = share <= beyond and not problems
         self.note(case["scene"], share, mean, ok, coverage(b))
         text = (f"{rs.describe(case)} on {self.ranks} ranks against {against}: {100 * share:.3f}% of pixels"
-                f" beyond 16 levels (at most {100 * BEYOND:.1f}%), mean {mean:.3f}; data on"
+                f" beyond 16 levels (at most {100 * beyond:.1f}%), mean {mean:.3f}; data on"
                 f" {100 * coverage(b):.0f}% of the image; {time.time() - self.clock:.1f} s"
                 + "".join("; " + p for p in problems))
         if not ok:
@@ -280,16 +281,48 @@ def run_interactive(results, pair, sources, cases):
         # aspect from the tile and the reduced viewport that the other ranks do not share, which
         # SLIC reports as a camera that differs (Design.md, Known gaps).
         case = dict(results.settle(view, case, bounds), resolution=case["size"])
-        rs.make_camera(view, case, bounds)
-        paths, problems = {}, []
-        for algorithm in ("DirectSend", "SLIC"):
-            view.CompositingAlgorithm = algorithm
-            view.InteractiveRender()
-            paths[algorithm] = save(view, path_for(results, case, algorithm), case)
-            problems += [f"{algorithm}: {p}" for p in rs.statistics_problems(view)]
-        results.compare(case, paths["SLIC"], paths["DirectSend"], problems, against="DirectSend")
+        compare_with_direct_send(results, view, case, bounds, view.InteractiveRender)
     view.UseInteractiveRenderingForScreenshots = 0
+
+
+def compare_with_direct_send(results, view, case, bounds, render, beyond=BEYOND):
+    """The case's camera on view, saved after render() with DirectSend and with SLIC, which
+    blend in the same visibility order: DirectSend sends every pixel, SLIC only its footprints'."""
+    rs.make_camera(view, case, bounds)
+    paths, problems = {}, []
+    for algorithm in ("DirectSend", "SLIC"):
+        view.CompositingAlgorithm = algorithm
+        render()
+        paths[algorithm] = save(view, path_for(results, case, algorithm), case)
+        problems += [f"{algorithm}: {p}" for p in rs.statistics_problems(view)]
+    results.compare(case, paths["SLIC"], paths["DirectSend"], problems, against="DirectSend", beyond=beyond)
     view.CompositingAlgorithm = "SLIC"
+
+
+def run_glyphs(results, pair, sources, cases):
+    """Points and lines wider than the footprint margin beside the volume (random_scenes.glyphs):
+    SLIC against DirectSend in the same view. Against RenderView the pixels where two blocks' wide
+    points spill over each other would differ by order alone: blocks side by side may be blended
+    in either order, and IceT's k-d order need not be SLIC's."""
+    view = pair.slic
+    clear(view)
+    bounds = rs.SCENES["glyphs"](view, sources)
+    simple.Render(view)
+    for case in cases:
+        view.FootprintCheck = 0 if case["index"] % 2 else 1
+        # Half the widest (8 pixels) holds them, and SLIC composites; the default margin falls back.
+        # In a magnified screenshot's tiles the widths count times the tile scale: either may come.
+        held = case["index"] % 4 >= 2
+        view.MarginPixels = rs.GLYPH_WIDTH // 2 if held else 1
+        # The same order and blend, so no pixel may be off by more than rounding: a lost sprite is.
+        case = results.settle(view, case, bounds)
+        compare_with_direct_send(results, view, case, bounds, lambda: simple.Render(view), beyond=0.0)
+        status = pv_scene.statistics(view)["status"]
+        tiled = any(r > s for r, s in zip(case["resolution"], case["size"]))
+        if results.root and status != (0 if held else 1) and not (held and tiled):
+            results.checks.expect(False, f"{rs.describe(case)}: margin {view.MarginPixels}, status {status}"
+                                         " (0 composited, 1 fell back)")
+    view.MarginPixels = 1
 
 
 def main():
@@ -310,6 +343,8 @@ def main():
             run_two_views(results, pair, sources, cases)
         elif scene == "interactive":
             run_interactive(results, pair, sources, cases)
+        elif scene == "glyphs":
+            run_glyphs(results, pair, sources, cases)
         else:
             run_pair(results, pair, sources, scene, cases)
         print(f"{scene}: {len(cases)} case(s) in {time.time() - started:.1f} s", flush=True)

@@ -39,6 +39,15 @@ def open_ct(path):
     return reader
 
 
+def connect(port, plugin):
+    """A pvpython client's connection to the test's pvserver on port, with the plugin loaded on
+    both sides and every render on the server."""
+    simple.Connect("localhost", port)
+    simple.LoadPlugin(plugin, remote=True)
+    simple.LoadPlugin(plugin, remote=False)
+    simple.GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0.0
+
+
 def new_view(kind, reference=True):
     """A view of the tests' size; RenderView is their IceT reference unless reference is False."""
     if kind == "RenderView" and reference:

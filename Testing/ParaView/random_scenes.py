@@ -396,6 +396,27 @@ def lod_surfaces(view, sources):
     return translucent(view, sources)
 
 
+GLYPH_WIDTH = 8  # pixels: the glyphs scene's PointSize, wider than any margin but the widest
+
+
+def glyphs(view, sources):
+    """The CT's volume with points and lines wider than the footprint's margin: points sampled
+    through the volume drawn as spheres GLYPH_WIDTH pixels wide, and the coarse bone isosurface as a
+    wireframe 5 pixels wide. ParaView keeps the vertices inside the ranks' cuts, not the pixels
+    around them."""
+    def make_points():
+        return simple.MaskPoints(Input=small_ct(sources), OnRatio=499, MaximumNumberofPoints=100000,
+                                 GenerateVertices=1, SingleVertexPerCell=1)
+    points = show_solid(view, sources.get("points", make_points), [1.0, 0.45, 0.2])
+    points.Representation = "Points"
+    points.PointSize = GLYPH_WIDTH
+    points.RenderPointsAsSpheres = 1
+    wireframe = show_solid(view, small_bone(sources), [0.3, 0.9, 1.0])
+    wireframe.Representation = "Wireframe"
+    wireframe.LineWidth = 5
+    return ct_volume(view, sources)
+
+
 SCENES = {"volume": ct_volume, "outline": ct_outline, "slice": ct_slice, "contour": ct_contour,
           "translucent": translucent, "unstructured": unstructured, "multiblock": multiblock,
-          "fewer_ranks": fewer_ranks}
+          "fewer_ranks": fewer_ranks, "glyphs": glyphs}

@@ -138,20 +138,45 @@ TEST(Blend, RGBA8ChainsOfPiecesAreUnbiasedAndBounded)
   EXPECT_LT(std::abs(signedError / samples), 0.25);
 }
 
-TEST(Blend, KeepNearestTakesTheSmallerDepthAndTheLowerColourOnTies)
+TEST(Blend, KeepNearestTakesTheSmallerDepthAndTheHigherColourOnTies)
 {
-  uint8_t color[16] = { 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 9, 0, 0, 0 };
+  uint8_t color[16] = { 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 8, 9, 9, 9 };
   float depth[4] = { 0.5f, 0.5f, 0.2f, 0.7f };
-  const uint8_t other[16] = { 9, 9, 9, 9, 8, 8, 8, 8, 7, 7, 7, 7, 8, 9, 9, 9 };
+  const uint8_t other[16] = { 9, 9, 9, 9, 8, 8, 8, 8, 7, 7, 7, 7, 9, 0, 0, 0 };
   const float otherDepth[4] = { 0.4f, 0.5f, 0.3f, 0.7f };
   keepNearest(PixelFormat::RGBA8, color, depth, other, otherDepth, 4);
   EXPECT_EQ(color[0], 9);
-  EXPECT_EQ(color[4], 2);  // tie: 2,2,2,2 is below 8,8,8,8
+  EXPECT_EQ(color[4], 8);  // tie: 8,8,8,8 is above 2,2,2,2
   EXPECT_EQ(color[8], 3);
-  EXPECT_EQ(color[12], 8); // tie: 8,9,9,9 is below 9,0,0,0
+  EXPECT_EQ(color[12], 9); // tie: 9,0,0,0 is above 8,9,9,9
   EXPECT_FLOAT_EQ(depth[0], 0.4f);
   EXPECT_FLOAT_EQ(depth[1], 0.5f);
   EXPECT_FLOAT_EQ(depth[2], 0.2f);
+}
+
+// Background (colour all zero, depth 1) is the merge's identity, even against colour at depth 1,
+// which a renderer leaves where something lies on the far plane: on either side of a tie the
+// colour is kept. With the lower colour winning ties, background erased it where a rank sent its
+// background (dense spans) and kept it where the rank left background out (active pixels).
+TEST(Blend, BackgroundNeverWinsADepthTie)
+{
+  for (const PixelFormat format : { PixelFormat::RGBA8, PixelFormat::RGBA32F })
+  {
+    const size_t bytes = colorBytesPerPixel(format);
+    std::vector<uint8_t> colour(bytes * 256), background(bytes * 256, 0);
+    for (size_t i = 0; i < colour.size(); ++i)
+    {
+      colour[i] = uint8_t(i % bytes == 0 ? 1 + i / bytes % 255 : (i * 37) % 256); // never all zero
+    }
+    std::vector<float> far(256, 1.0f);
+    std::vector<uint8_t> kept = colour;
+    std::vector<float> keptDepth = far;
+    keepNearest(format, kept.data(), keptDepth.data(), background.data(), far.data(), 256);
+    EXPECT_EQ(kept, colour) << "background merged into colour";
+    std::vector<uint8_t> merged = background;
+    keepNearest(format, merged.data(), keptDepth.data(), colour.data(), far.data(), 256);
+    EXPECT_EQ(merged, colour) << "colour merged into background";
+  }
 }
 
 // Merging any number of images in any order and grouping gives the same bits: what lets every

@@ -89,6 +89,15 @@ vtkSLICRenderView* vtkSLICRenderView::New()
 
 vtkSLICRenderView::vtkSLICRenderView(bool compositeWithSLIC)
 {
+  // A tiled display or a CAVE shows each rank's part of the image on its own screen, which IceT's
+  // tiles make and SLIC's single host image does not: such a view composites with IceT. Every
+  // rank reads the same server information, so all of them decide alike.
+  if (compositeWithSLIC && (this->InTileDisplayMode() || this->InCaveDisplayMode()))
+  {
+    vtkWarningMacro("SLICRenderView composites with IceT in tile-display and CAVE modes: SLIC "
+                    "composites one image on one rank, not a tile per display");
+    compositeWithSLIC = false;
+  }
   if (compositeWithSLIC)
   {
     this->ReplaceIceT();
