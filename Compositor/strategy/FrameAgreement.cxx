@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
+#include <string>
 #include <type_traits>
 
 namespace slic
@@ -336,11 +338,26 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
   checkImages(frame, local, result, support, rank == frame.hostRank, problems);
   checkOwnDescription(frame, communicator.size(), problems);
 
-  prepared.records.resize(size_t(communicator.size()));
+  try
+  {
+    prepared.records.resize(size_t(communicator.size()));
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Without room for the records this rank cannot join the agreement its peers wait in.
+    communicator.abort("SLIC: rank " + std::to_string(rank) + " cannot allocate the frame's agreement records");
+  }
   AgreementRecord mine = recordOf(frame, local.format, rank, problems);
   if (support.measuresDrawnRegion)
   {
-    measureDrawnRegion(frame, local, rank, problems, prepared.scanned, prepared.clipped, mine);
+    try
+    {
+      measureDrawnRegion(frame, local, rank, problems, prepared.scanned, prepared.clipped, mine);
+    }
+    catch (const std::bad_alloc&)
+    {
+      mine.drawnMeasured = 0; // the whole image: clipping only saves work, and the frame goes on
+    }
   }
   communicator.allGather(&mine, sizeof(mine), prepared.records.data());
   FootprintClipping& clipping = prepared.clipping;
