@@ -80,7 +80,9 @@ void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width
 
 // Collective. With support.measuresDrawnRegion each rank finds its drawn region within its
 // drawnRegionScan. A bad frame does not throw: prepared.verdict says what is wrong, the same on every
-// rank. callerProblems are this rank's own (the VTK layer's), agreed in the same collective.
+// rank. callerProblems are this rank's own (the VTK layer's), agreed in the same collective. Short of
+// memory before the collective, a rank takes its drawn region for the whole image, or, without room
+// for the records, ends the job (Communicator::abort) rather than leave its peers waiting.
 void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
   const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared);
 
