@@ -30,32 +30,59 @@ Eigen::Vector4d nullVectorOfRows(const Eigen::Matrix4d& m, int r0, int r1, int r
   }
   return result;
 }
+
+// The direction along the null vector eye, oriented so that depth (clip z) grows along it.
+Viewpoint orthographic(const Eigen::Matrix4d& viewProjection, const Eigen::Vector4d& eye)
+{
+  Eigen::Vector3d direction = eye.head<3>().normalized();
+  if (viewProjection.block<1, 3>(2, 0).dot(direction) < 0.0)
+  {
+    direction = -direction;
+  }
+  Viewpoint viewpoint;
+  viewpoint.direction = direction;
+  return viewpoint;
+}
 } // namespace
 
 Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection)
 {
   const Eigen::Vector4d eye = nullVectorOfRows(viewProjection, 0, 1, 3);
-  Viewpoint viewpoint;
-  const double scale = eye.head<3>().norm();
   // eye.w() is the determinant of the first three columns of rows 0, 1 and 3, zero when row 3 has
   // no x, y or z (orthographic). It is compared with its bound, the product of those rows' lengths,
   // so that the answer depends on neither the world's units nor its origin (against the eye's
   // distance from the origin, an eye 1e12 units away passed for an orthographic view).
   const double bound = viewProjection.block<1, 3>(0, 0).norm() * viewProjection.block<1, 3>(1, 0).norm() *
     viewProjection.block<1, 3>(3, 0).norm();
-  if (std::abs(eye.w()) > 1e-12 * bound)
+  if (!(std::abs(eye.w()) > 1e-12 * bound))
   {
-    viewpoint.perspective = true;
-    viewpoint.eye = eye.head<3>() / eye.w();
+    return orthographic(viewProjection, eye);
+  }
+  Viewpoint viewpoint;
+  viewpoint.perspective = true;
+  viewpoint.eye = eye.head<3>() / eye.w();
+  return viewpoint;
+}
+
+Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection, const std::vector<Box>& scene)
+{
+  const Viewpoint viewpoint = viewpointOf(viewProjection);
+  Box all;
+  for (const Box& box : scene)
+  {
+    if (!box.isEmpty())
+    {
+      all.min = all.isEmpty() ? box.min : all.min.cwiseMin(box.min);
+      all.max = all.isEmpty() ? box.max : all.max.cwiseMax(box.max);
+    }
+  }
+  if (!viewpoint.perspective || all.isEmpty())
+  {
     return viewpoint;
   }
-  Eigen::Vector3d direction = eye.head<3>() / scale;
-  if (viewProjection.block<1, 3>(2, 0).dot(direction) < 0.0)
-  {
-    direction = -direction;
-  }
-  viewpoint.direction = direction;
-  return viewpoint;
+  const double size = (all.max - all.min).norm();
+  const double distance = (viewpoint.eye - 0.5 * (all.min + all.max)).norm();
+  return size > 0.0 && distance > 1e12 * size ? orthographic(viewProjection, nullVectorOfRows(viewProjection, 0, 1, 3)) : viewpoint;
 }
 
 } // namespace slic

@@ -1,7 +1,11 @@
 #pragma once
 // Where a view-projection matrix looks from: an eye point (perspective) or a direction
 // (orthographic). Visibility ordering needs nothing else.
+#include "geometry/Box.h"
+
 #include <Eigen/Core>
+
+#include <vector>
 
 namespace slic
 {
@@ -18,5 +22,11 @@ struct Viewpoint
 // the viewing direction, oriented so that depth (clip z) grows along it. The test of w is
 // relative to the matrix's own rows, so scaling or moving the world does not change the answer.
 Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection);
+
+// The same for a scene of these boxes: an eye more than 1e12 times the scene's size from it is a
+// direction. Rounding in row 3 of an orthographic matrix (x, y or z of 1e-17 where 0 is meant) puts
+// an "eye" that far away, on either side of the scene, and seen from the far side the order would be
+// back to front.
+Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection, const std::vector<Box>& scene);
 
 } // namespace slic

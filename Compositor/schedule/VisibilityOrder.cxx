@@ -92,6 +92,7 @@ bool visibilityOrder(const std::vector<Box>& boxes, const Viewpoint& viewpoint, 
   }
   if (order.size() != n)
   {
+    order.clear(); // a cycle: no order, not part of one
     return false;
   }
   for (int i = 0; i < count; ++i)

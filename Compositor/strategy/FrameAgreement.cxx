@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <new>
 #include <string>
@@ -235,7 +236,7 @@ bool agreeOnRecords(const std::vector<AgreementRecord>& records, const FrameDesc
     }
   }
   if (frame.mode == CompositeMode::Over &&
-    !visibilityOrder(agreed.bounds, viewpointOf(agreed.viewProjection), prepared.visibilityOrder))
+    !visibilityOrder(agreed.bounds, viewpointOf(agreed.viewProjection, agreed.bounds), prepared.visibilityOrder))
   {
     verdict.add(Problem::OverlappingBounds, host);
   }
@@ -330,36 +331,12 @@ void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width
   scanned.rasterize(convexHull(corners), width, height, std::min(margin, width + height), { 0, height });
 }
 
-void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
-  const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared)
+namespace
 {
-  const int rank = communicator.rank();
-  ProblemSet problems = callerProblems;
-  checkImages(frame, local, result, support, rank == frame.hostRank, problems);
-  checkOwnDescription(frame, communicator.size(), problems);
-
-  try
-  {
-    prepared.records.resize(size_t(communicator.size()));
-  }
-  catch (const std::bad_alloc&)
-  {
-    // Without room for the records this rank cannot join the agreement its peers wait in.
-    communicator.abort("SLIC: rank " + std::to_string(rank) + " cannot allocate the frame's agreement records");
-  }
-  AgreementRecord mine = recordOf(frame, local.format, rank, problems);
-  if (support.measuresDrawnRegion)
-  {
-    try
-    {
-      measureDrawnRegion(frame, local, rank, problems, prepared.scanned, prepared.clipped, mine);
-    }
-    catch (const std::bad_alloc&)
-    {
-      mine.drawnMeasured = 0; // the whole image: clipping only saves work, and the frame goes on
-    }
-  }
-  communicator.allGather(&mine, sizeof(mine), prepared.records.data());
+// What every rank concludes from the gathered records, and this rank's own camera checks.
+void agreeOnGathered(const FrameDescription& frame, const ConstImageView& local, const StrategySupport& support,
+  const AgreementRecord& mine, PreparedFrame& prepared)
+{
   FootprintClipping& clipping = prepared.clipping;
   clipping.nearPlanes.clear();
   clipping.drawn.clear();
@@ -399,10 +376,60 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
       prepared.deferred.report(Problem::DepthRangeDisagreement);
     }
   }
+  if (prepared.visibilityOrder.size() != prepared.records.size())
+  {
+    return; // no order (the bounds overlap): nothing has a place in it
+  }
   prepared.orderPosition.assign(prepared.visibilityOrder.size(), 0);
   for (size_t position = 0; position < prepared.visibilityOrder.size(); ++position)
   {
     prepared.orderPosition[prepared.visibilityOrder[position]] = static_cast<int>(position);
+  }
+}
+} // namespace
+
+void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
+  const ImageView& result, const StrategySupport& support, uint64_t strategyChecksum, ProblemSet callerProblems,
+  PreparedFrame& prepared)
+{
+  const int rank = communicator.rank();
+  ProblemSet problems = callerProblems;
+  checkImages(frame, local, result, support, rank == frame.hostRank, problems);
+  checkOwnDescription(frame, communicator.size(), problems);
+
+  try
+  {
+    prepared.records.resize(size_t(communicator.size()));
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Without room for the records this rank cannot join the agreement its peers wait in.
+    communicator.abort("SLIC: rank " + std::to_string(rank) + " cannot allocate the frame's agreement records");
+  }
+  AgreementRecord mine = recordOf(frame, local.format, rank, problems);
+  mine.sharedHash = checksum(mine.sharedHash, &strategyChecksum, sizeof(strategyChecksum));
+  if (support.measuresDrawnRegion)
+  {
+    try
+    {
+      measureDrawnRegion(frame, local, rank, problems, prepared.scanned, prepared.clipped, mine);
+    }
+    catch (const std::exception&)
+    {
+      mine.drawnMeasured = 0; // the whole image: clipping only saves work, and the frame goes on
+    }
+  }
+  communicator.allGather(&mine, sizeof(mine), prepared.records.data());
+  try
+  {
+    agreeOnGathered(frame, local, support, mine, prepared);
+  }
+  catch (const std::exception& error)
+  {
+    // Its peers go on into the frame's exchange; this rank, short of memory for a few small
+    // vectors, could not follow them.
+    communicator.abort("SLIC: rank " + std::to_string(rank) + " could not agree on the frame it gathered (" +
+      error.what() + ")");
   }
 }
 

@@ -78,13 +78,15 @@ struct StrategySupport
 void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width, int height, int margin,
   Footprint& scanned);
 
-// Collective. With support.measuresDrawnRegion each rank finds its drawn region within its
+// Collective. strategyChecksum (the strategy and the options that shape its messages) must be
+// alike on every rank, as the frame's description must. With support.measuresDrawnRegion each rank finds its drawn region within its
 // drawnRegionScan. A bad frame does not throw: prepared.verdict says what is wrong, the same on every
 // rank. callerProblems are this rank's own (the VTK layer's), agreed in the same collective. Short of
 // memory before the collective, a rank takes its drawn region for the whole image, or, without room
 // for the records, ends the job (Communicator::abort) rather than leave its peers waiting.
 void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, const ConstImageView& local,
-  const ImageView& result, const StrategySupport& support, ProblemSet callerProblems, PreparedFrame& prepared);
+  const ImageView& result, const StrategySupport& support, uint64_t strategyChecksum, ProblemSet callerProblems,
+  PreparedFrame& prepared);
 
 // The largest distance, in pixels along either axis, between where the two matrices put the
 // corners of the visible part of each non-empty box, beyond either matrix's near plane; infinite

@@ -101,6 +101,7 @@ protected:
     , activePixels_(options.activePixels)
     , exchange_(communicator)
   {
+    agreeOnOptions({ options.activePixels, int64_t(options.compression) });
   }
   void finishAfterFailure(const PreparedFrame& frame, const ConstImageView& local, const ImageView& result,
     Statistics& statistics) final

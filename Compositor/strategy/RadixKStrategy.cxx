@@ -57,6 +57,7 @@ RadixKStrategy::RadixKStrategy(Communicator& communicator, const StrategyOptions
   : PartitionStrategy(communicator, options)
   , factors_(radixKFactors(communicator.size(), options.radixK))
 {
+  agreeOnOptions({ options.activePixels, int64_t(options.compression), options.radixK });
 }
 
 void RadixKStrategy::compositeFrame(

@@ -106,6 +106,8 @@ SLICStrategy::SLICStrategy(Communicator& communicator, const StrategyOptions& op
   : Strategy(communicator, options.compression)
   , options_(options)
 {
+  agreeOnOptions({ int64_t(options.assignment), options.activePixels, options.trimSpanEnds, options.checkFootprints,
+    options.checkAgreement, options.clipToDrawnRegion, int64_t(options.compression) });
 }
 
 // The paper's compositing step: plan from the schedule, post every receive, pack and post the

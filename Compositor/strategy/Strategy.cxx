@@ -5,7 +5,9 @@
 #include "strategy/RadixKStrategy.h"
 #include "strategy/ReferenceStrategy.h"
 #include "strategy/SLICStrategy.h"
+#include "schedule/Checksum.h"
 
+#include <cstring>
 #include <stdexcept>
 
 namespace slic
@@ -44,9 +46,16 @@ const PreparedFrame& Strategy::agree(
   const FrameDescription& frame, const ConstImageView& local, const ImageView& result, ProblemSet callerProblems)
 {
   const double start = communicator_.now();
-  agreeOnFrame(communicator_, frame, local, result, support(), callerProblems, prepared_);
+  const char* const name = support().name;
+  const uint64_t strategy = checksum(agreedOptions_, name, std::strlen(name));
+  agreeOnFrame(communicator_, frame, local, result, support(), strategy, callerProblems, prepared_);
   prepared_.agreementSeconds = communicator_.now() - start;
   return prepared_;
+}
+
+void Strategy::agreeOnOptions(std::initializer_list<int64_t> options)
+{
+  agreedOptions_ = checksum(ChecksumBasis, options.begin(), options.size() * sizeof(int64_t));
 }
 
 const Statistics& Strategy::compositeAgreed(

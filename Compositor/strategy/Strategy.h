@@ -8,6 +8,7 @@
 #include "strategy/FrameAgreement.h"
 #include "strategy/Statistics.h"
 
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -101,6 +102,11 @@ public:
   Compression frameCompression() const { return frameCompression_; }
 
 protected:
+  // The options that shape this strategy's messages (its encoding, codec, rounds, assignment and
+  // checks), which every rank's agreement must match: a rank whose options differ would post other
+  // messages, or other collectives, than its peers wait for. Called by the constructors.
+  void agreeOnOptions(std::initializer_list<int64_t> options);
+
   // Decisions every rank makes together (the geometry check) are recorded in the statistics, not
   // thrown: anything it throws is taken as this rank's alone, and finishAfterFailure follows.
   virtual void compositeFrame(
@@ -124,6 +130,7 @@ private:
   std::string localFailure_; // what this rank's compositeFrame threw, this frame
   CompressionChoice compressionChoice_;
   Compression frameCompression_ = Compression::Off;
+  uint64_t agreedOptions_ = 0; // agreeOnOptions's checksum
 };
 
 enum class Algorithm

@@ -28,12 +28,14 @@ const char* describeCore(Problem problem)
       return "the camera's near plane is not in front of the eye: a rank's block beyond its near plane reaches "
              "behind the host camera's eye (w <= 0)";
     case Problem::OverlappingBounds:
-      return "ranks' bounds overlap, so no visibility order exists for ordered compositing";
+      return "ranks' bounds overlap, or occlude one another in a cycle from this viewpoint, so no visibility "
+             "order exists for ordered compositing";
     case Problem::BadResultBuffer:
       return "the host's result image must match the frame's size and the images' format, with depth in "
              "z-buffer mode";
     case Problem::DescriptionDisagreement:
-      return "ranks disagree about the frame description (size, mode, host, margin or format)";
+      return "ranks disagree about the frame description (size, mode, host, margin or format) or about the "
+             "strategy and its options";
     case Problem::BoundsDisagreement: return "ranks disagree about the ranks' bounds";
     case Problem::CameraDisagreement:
       return "a rank's camera differs from the host's by more than 0.01 pixel on the blocks' corners, so its "

@@ -56,13 +56,21 @@ void Communicator::postReceive(RequestSet& set, int source, int tag, void* data,
 // posted whole or not at all, and a rank that fails knows which of its peers' messages it still owes.
 void Communicator::reserveChunks(RequestSet& set, size_t chunks)
 {
+  // Growing by doubling, as push_back would: reserving exactly what is needed would copy every
+  // vector on every post while a frame's sets grow.
+  const auto reserve = [](auto& vector, size_t needed) {
+    if (vector.capacity() < needed)
+    {
+      vector.reserve(std::max(needed, 2 * vector.capacity()));
+    }
+  };
   const size_t requests = set.requests_.size() + chunks;
-  set.requests_.reserve(requests);
-  set.receivedBytes_.reserve(requests);
-  set.messageOf_.reserve(requests);
-  set.completed_.reserve(requests);
-  set.chunksLeft_.reserve(set.chunksLeft_.size() + 1);
-  set.compressedOf_.reserve(set.compressedOf_.size() + 1);
+  reserve(set.requests_, requests);
+  reserve(set.receivedBytes_, requests);
+  reserve(set.messageOf_, requests);
+  reserve(set.completed_, requests);
+  reserve(set.chunksLeft_, set.chunksLeft_.size() + 1);
+  reserve(set.compressedOf_, set.compressedOf_.size() + 1);
 }
 
 int Communicator::startMessage(RequestSet& set, size_t chunks)

@@ -8,7 +8,11 @@
 #include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkCellType.h"
+#include "vtkCellTypes.h"
 #include "vtkDataSetMapper.h"
+#include "vtkGlyph3DMapper.h"
+#include "vtkNew.h"
 #include "vtkFloatArray.h"
 #include "vtkMath.h"
 #include "vtkMPICommunicator.h"
@@ -57,10 +61,11 @@ const char* describe(slic::Problem problem)
   static const char* const texts[] = {
     "pBuf must be an RGBA vtkUnsignedCharArray or vtkFloatArray (RGB unsigned char in z-buffer mode)",
     "pBuf's pixel count differs from the renderer's size",
-    "ordered compositing needs SetRenderer (its camera and size describe the images)",
+    "ordered compositing, and LocalBounds, need SetRenderer (its camera and size describe the images)",
     "z-buffer compositing needs zBuf with one depth per pixel",
-    "the image has colour where it has no depth, as a volume does: nearest-depth compositing would drop it; "
-    "turn OrderedCompositing on, with SetRenderer and SetLocalBounds",
+    "the image has colour where it has no depth, as a volume does (or a multisampled window's edges): "
+    "nearest-depth compositing would drop it; turn OrderedCompositing on, with SetRenderer and "
+    "SetLocalBounds, or the window's multisampling off (SetMultiSamples(0))",
     "an option of the compositer is out of range (radix-k's RadixK must be at least 2; Compression is "
     "0 to 3)",
     "the host could not allocate the final image",
@@ -106,24 +111,42 @@ void addPointAndLineCells(vtkDataObject* data, PointAndLineCells& cells)
       addPointAndLineCells(leaf->GetCurrentDataObject(), cells);
     }
   }
-  else if (data)
+  else if (auto* dataset = vtkDataSet::SafeDownCast(data))
   {
-    cells.points = cells.lines = true; // a dataset mapper's surface can hold either
+    vtkNew<vtkCellTypes> types; // a dataset mapper draws 0-D and 1-D cells as points and lines
+    dataset->GetCellTypes(types);
+    for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+    {
+      const unsigned char type = types->GetCellType(i);
+      cells.points = cells.points || type == VTK_VERTEX || type == VTK_POLY_VERTEX;
+      cells.lines = cells.lines || type == VTK_LINE || type == VTK_POLY_LINE || type == VTK_QUADRATIC_EDGE ||
+        type == VTK_CUBIC_LINE || type == VTK_LAGRANGE_CURVE || type == VTK_BEZIER_CURVE;
+    }
   }
 }
 
-// The widest point or line the actor draws, in pixels; 0 where it draws only surfaces (or through
-// a mapper, such as a glyph mapper, whose bounds hold what it draws).
+// The widest point or line the actor draws, in pixels; 0 where it draws only surfaces. A polydata
+// or dataset mapper draws its input's 0-D and 1-D cells as points and lines, a glyph mapper its
+// glyph sources'; other mappers (point Gaussians, volumes) draw neither.
 double widestPointOrLine(vtkActor* actor)
 {
   vtkMapper* mapper = actor->GetMapper();
-  if (!mapper || !(vtkPolyDataMapper::SafeDownCast(mapper) || vtkDataSetMapper::SafeDownCast(mapper)))
+  auto* glyphs = vtkGlyph3DMapper::SafeDownCast(mapper);
+  const bool drawsInput = vtkPolyDataMapper::SafeDownCast(mapper) || vtkDataSetMapper::SafeDownCast(mapper);
+  if (!drawsInput && !glyphs)
   {
     return 0.0;
   }
   vtkProperty* property = actor->GetProperty();
   PointAndLineCells cells;
-  addPointAndLineCells(mapper->GetInputDataObject(0, 0), cells);
+  if (drawsInput)
+  {
+    addPointAndLineCells(mapper->GetInputDataObject(0, 0), cells);
+  }
+  for (int source = 0; glyphs && source < glyphs->GetNumberOfInputConnections(1); ++source)
+  {
+    addPointAndLineCells(glyphs->GetSource(source), cells);
+  }
   const int representation = property->GetRepresentation();
   const bool points = cells.points || representation == VTK_POINTS || property->GetVertexVisibility();
   const bool lines = cells.lines || representation == VTK_WIREFRAME || property->GetEdgeVisibility();
@@ -391,7 +414,30 @@ bool vtkSLICStrategyCompositer::PropsOutsideLocalBounds()
   }
   double drawn[6];
   this->Renderer->ComputeVisiblePropBounds(drawn);
-  return vtkMath::AreBoundsInitialized(drawn) && !boundsHold(this->LocalBounds, drawn);
+  if (vtkMath::AreBoundsInitialized(drawn) && !boundsHold(this->LocalBounds, drawn))
+  {
+    return true;
+  }
+  // What ComputeVisiblePropBounds leaves out: props that do not count in bounds (UseBounds off),
+  // whose own bounds still say where they draw, and props without bounds (2D actors: text, scalar
+  // bars), which draw wherever they are placed on the image.
+  vtkPropCollection* props = this->Renderer->GetViewProps();
+  vtkCollectionSimpleIterator next;
+  props->InitTraversal(next);
+  while (vtkProp* prop = props->GetNextProp(next))
+  {
+    if (!prop->GetVisibility())
+    {
+      continue;
+    }
+    const double* bounds = prop->GetBounds();
+    if (!bounds || (!prop->GetUseBounds() && vtkMath::AreBoundsInitialized(bounds) &&
+                     !boundsHold(this->LocalBounds, bounds)))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool vtkSLICStrategyCompositer::DrawsWiderThanMargin()
@@ -449,7 +495,8 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(SizeMismatch);
   }
-  if (ordered && !this->Renderer)
+  // Bounds without a camera cannot be projected: the footprints would come from the identity.
+  if ((ordered || boundsSet(this->LocalBounds)) && !this->Renderer)
   {
     problems.report(NoRenderer);
   }

@@ -70,7 +70,8 @@ public:
 
   ///@{
   /**
-   * The renderer whose active camera and size describe the images (needed in ordered mode).
+   * The renderer whose active camera and size describe the images (needed in ordered mode, and
+   * wherever LocalBounds are set).
    */
   virtual void SetRenderer(vtkRenderer* renderer);
   vtkGetObjectMacro(Renderer, vtkRenderer);
@@ -162,8 +163,9 @@ public:
   /**
    * Whether this rank draws outside its LocalBounds now: DrawsOutsideBounds, a visible prop of
    * the renderer whose bounds LocalBounds do not hold to rounding (geometry beside the volume,
-   * such as an outline of the whole data on one rank, or a prop moved by its own transform), or
-   * points or lines drawn wider than the margin holds (DrawsWiderThanMargin), in ordered mode or
+   * such as an outline of the whole data on one rank, or a prop moved by its own transform, with
+   * UseBounds on or off), a visible prop without bounds (a 2D actor), or points or lines drawn
+   * wider than the margin holds (DrawsWiderThanMargin), in ordered mode or
    * wherever LocalBounds are set. Checked on every frame; such a frame falls back as
    * DrawsOutsideBounds says.
    */

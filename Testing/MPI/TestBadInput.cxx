@@ -3,6 +3,7 @@
 // the premultiplied contract are reported, not hidden. And the same input always gives the same
 // bits.
 #include "MPICase.h"
+#include "geometry/Camera.h"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,21 @@ std::vector<BadCase> badCases()
       [](Inputs& in, int, int) { in.frame.bounds.push_back(in.frame.bounds.back()); } },
     { "overlapping boxes in ordered mode", "ranks' bounds overlap",
       [](Inputs& in, int, int) { in.frame.bounds.front().max = Eigen::Vector3d::Ones(); }, 2 },
+    // Three boxes that touch but do not overlap, each occluding the next from this eye, and a
+    // fourth between them and the eye: the order breaks off after the fourth, which must not give
+    // it a place (it once wrote past the order's table).
+    { "boxes that occlude one another in a cycle", "or occlude one another in a cycle",
+      [](Inputs& in, int, int) {
+        const Box cycle[4] = { { { 0, 0, 1 }, { 1, 3, 2 } }, { { 1, 0, 0 }, { 3, 1, 2 } }, { { 0, 1, 0 }, { 3, 3, 1 } },
+          { { -5, -5, -5 }, { -4, -4, -4 } } };
+        for (size_t rank = 0; rank < in.frame.bounds.size(); ++rank)
+        {
+          in.frame.bounds[rank] = rank < 4 ? cycle[rank] : Box();
+        }
+        in.frame.viewProjection = perspective(1.0, double(in.frame.width) / in.frame.height, 0.5, 100.0) *
+          lookAt(Eigen::Vector3d(-10, -10, -10), Eigen::Vector3d(1.5, 1.5, 1.0), Eigen::Vector3d(0, 0, 1));
+      },
+      4 },
     { "a negative host rank", "the host rank is outside the communicator",
       [](Inputs& in, int, int) { in.frame.hostRank = -1; } },
     { "a host rank past the last", "the host rank is outside the communicator",
@@ -170,14 +186,12 @@ using ArmFault = void (Communicator::*)(int);
 // receive for, and completes every request. Every rank then raises the same error, naming that
 // rank, and the next frame is right. Under the sanitizers this also shows that no request outlives
 // its buffer. With `sendsRequired`, a victim other than the host failing at its first post must
-// fail the frame (it has a message to send).
-void expectAFailurePartWayIsEveryRanksError(ArmFault arm, const char* posts, bool sendsRequired)
+// fail the frame (it has a message to send). Returns how many SLIC frames failed after at least one
+// good post, so that a caller can require the part-way case to have happened.
+int expectAFailurePartWayIsEveryRanksError(ArmFault arm, const char* posts, bool sendsRequired)
 {
   Communicator comm(MPI_COMM_WORLD);
-  if (comm.size() < 2)
-  {
-    GTEST_SKIP() << "needs a peer";
-  }
+  int slicFailedPartWay = 0;
   std::vector<Candidate> candidates = makeCandidates(comm, WithReference);
   SceneFrame scene(comm, Width, Height, PixelFormat::RGBA8, 3, 0, 0);
   for (Candidate& candidate : candidates)
@@ -203,11 +217,16 @@ void expectAFailurePartWayIsEveryRanksError(ArmFault arm, const char* posts, boo
         }
         (comm.*arm)(-1);
         const uint64_t failed = ranksWithError(comm, message);
-        ASSERT_TRUE(failed == 0 || failed == uint64_t(comm.size())) << what;
+        if (failed != 0 && failed != uint64_t(comm.size()))
+        {
+          ADD_FAILURE() << what << ": " << failed << " of " << comm.size() << " ranks raised the error";
+          return slicFailedPartWay; // the others would wait for ever in the next frame
+        }
         if (sendsRequired && victim != 0 && before == 0)
         {
           EXPECT_EQ(failed, uint64_t(comm.size())) << what << ": every rank but the host sends";
         }
+        slicFailedPartWay += candidate.config.name == "slic" && before > 0 && failed > 0 ? 1 : 0;
         if (failed > 0)
         {
           const std::string expectedText =
@@ -229,11 +248,16 @@ void expectAFailurePartWayIsEveryRanksError(ArmFault arm, const char* posts, boo
       }
     }
   }
+  return slicFailedPartWay;
 }
 } // namespace
 
 TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
 {
+  if (Communicator(MPI_COMM_WORLD).size() < 2)
+  {
+    GTEST_SKIP() << "needs a peer";
+  }
   expectAFailurePartWayIsEveryRanksError(&Communicator::setFailSendPostAfter, "sends", true);
 }
 
@@ -241,7 +265,64 @@ TEST(BadInput, ARankThatFailsPartWayFinishesTheExchangeAndTheNextFrameWorks)
 // allocate) keeps the posted ones, and their buffers, until they complete.
 TEST(BadInput, ARankThatFailsPostingItsReceivesKeepsThePostedOnesAndTheNextFrameWorks)
 {
-  expectAFailurePartWayIsEveryRanksError(&Communicator::setFailReceivePostAfter, "receives", false);
+  if (Communicator(MPI_COMM_WORLD).size() < 2)
+  {
+    GTEST_SKIP() << "needs a peer";
+  }
+  // The host receives pieces and results, so a failure after its first receive is part-way.
+  EXPECT_GT(expectAFailurePartWayIsEveryRanksError(&Communicator::setFailReceivePostAfter, "receives", false), 0);
+}
+
+// A rank whose strategy or options differ from its peers' would post other messages (or, with the
+// footprint check, a collective more) than they wait for, and every rank would hang: the options
+// that shape the messages travel in the agreement, so such a frame is the same error everywhere
+// before anything is sent, and the next frame with alike strategies works.
+TEST(BadInput, StrategiesOrOptionsThatDifferBetweenRanksAreTheSameErrorEverywhere)
+{
+  Communicator comm(MPI_COMM_WORLD);
+  if (comm.size() < 2)
+  {
+    GTEST_SKIP() << "needs a peer";
+  }
+  SceneFrame scene(comm, Width, Height, PixelFormat::RGBA8, 3, 0, 0);
+  const bool odd = comm.rank() == comm.size() - 1;
+  StrategyOptions base;
+  const auto with = [&](auto&& change) {
+    StrategyOptions options = base;
+    change(options);
+    return options;
+  };
+  const struct
+  {
+    const char* what;
+    const char* algorithm;   // every rank's
+    const char* oddAlgorithm; // the last rank's
+    StrategyOptions odd;
+  } cases[] = {
+    { "another algorithm", "slic", "direct-send", base },
+    { "the paper's rule", "slic", "slic", with([](StrategyOptions& o) { o.assignment = AssignmentRule::Paper; }) },
+    { "active pixels", "slic", "slic", with([](StrategyOptions& o) { o.activePixels = true; }) },
+    { "trimmed ends", "slic", "slic", with([](StrategyOptions& o) { o.trimSpanEnds = true; }) },
+    { "the footprint check", "slic", "slic", with([](StrategyOptions& o) { o.checkFootprints = true; }) },
+    { "the agreement check", "slic", "slic", with([](StrategyOptions& o) { o.checkAgreement = true; }) },
+    { "clipped footprints", "slic", "slic", with([](StrategyOptions& o) { o.clipToDrawnRegion = true; }) },
+    { "LZ4", "slic", "slic", with([](StrategyOptions& o) { o.compression = Compression::LZ4; }) },
+    { "radix-k's k", "radix-k", "radix-k", with([](StrategyOptions& o) { o.radixK = 2; }) },
+    { "encoded direct send", "direct-send", "direct-send", with([](StrategyOptions& o) { o.activePixels = true; }) },
+  };
+  const std::string text = "ranks disagree about the frame description (size, mode, host, margin or format) or "
+                           "about the strategy and its options (first on rank " +
+    std::to_string(comm.size() - 1) + ")";
+  for (const auto& c : cases)
+  {
+    std::unique_ptr<Strategy> mine =
+      createStrategy(odd ? c.oddAlgorithm : c.algorithm, comm, odd ? c.odd : base);
+    const std::string message = frameErrorOf(*mine, scene.frame, scene.local.view(), scene.result.view());
+    EXPECT_NE(message.find(text), std::string::npos) << c.what << ", rank " << comm.rank() << ": '" << message << "'";
+    EXPECT_EQ(ranksWithError(comm, message), uint64_t(comm.size())) << c.what;
+    std::unique_ptr<Strategy> alike = createStrategy(c.algorithm, comm, base);
+    EXPECT_EQ(frameErrorOf(*alike, scene.frame, scene.local.view(), scene.result.view()), "") << c.what << ", next";
+  }
 }
 
 TEST(BadInput, EmptyBoxesAreValidAndOverlapIsFineInZBufferMode)

@@ -2,7 +2,7 @@
 """The VTK compositers' own checks and their z-buffer drop-in use, without rendering.
 
 Under mpiexec: every rank makes a synthetic RGBA image with depth. Bad calls (an array of the
-wrong kind, a zBuf of two components, ordered compositing without a renderer) must fail on every
+wrong kind, a zBuf of two components, ordered compositing or bounds without a renderer) must fail on every
 rank with the same message, status FAILED, and an image on rank 0 that cannot pass for a rendering
 (the magenta and black checkerboard), leaving the other ranks' pBuf alone. An out-of-range option leaves a sound frame,
 so it must fall back to the reference strategy on every rank (status FELL_BACK, the reason given)
@@ -129,7 +129,13 @@ def main():
     ordered = slic.vtkDirectSendCompositer()
     ordered.SetController(controller)
     ordered.OrderedCompositingOn()
-    expect_error("ordered without a renderer", ordered, *arrays(color, depth), "needs SetRenderer")
+    expect_error("ordered without a renderer", ordered, *arrays(color, depth), "need SetRenderer")
+    # Bounds in z-buffer mode without a renderer have no camera to project them: SLIC once took the
+    # identity for one and sent only the pixels its footprints covered there, with no error.
+    bounded = slic.vtkSLICCompositer()
+    bounded.SetController(controller)
+    bounded.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
+    expect_error("bounds without a renderer", bounded, *arrays(color, depth), "and LocalBounds, need SetRenderer")
 
     for name in ["vtkSLICCompositer", "vtkDirectSendCompositer", "vtkBinarySwapCompositer", "vtkRadixKCompositer"]:
         compositer = getattr(slic, name)()

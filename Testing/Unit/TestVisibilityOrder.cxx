@@ -46,7 +46,7 @@ TEST(VisibilityOrder, AgreesWithEntryDepthsAlongRaysForRandomDecompositions)
     const int size = 24;
     const Eigen::Matrix4d& vp = scene.viewProjection;
     std::vector<int> order;
-    ASSERT_TRUE(visibilityOrder(boxes, viewpointOf(vp), order)) << "trial " << trial << ", " << kind;
+    ASSERT_TRUE(visibilityOrder(boxes, viewpointOf(vp, boxes), order)) << "trial " << trial << ", " << kind;
     ASSERT_EQ(order.size(), boxes.size());
     std::vector<int> position(boxes.size());
     for (size_t i = 0; i < order.size(); ++i)
@@ -96,7 +96,7 @@ TEST(VisibilityOrder, IsTheSameInAnyUnitsOfLength)
   {
     const OrderScene scene = orderScene(generator, trial);
     std::vector<int> order;
-    const Viewpoint viewpoint = viewpointOf(scene.viewProjection);
+    const Viewpoint viewpoint = viewpointOf(scene.viewProjection, scene.boxes);
     ASSERT_TRUE(visibilityOrder(scene.boxes, viewpoint, order)) << "trial " << trial << ", " << scene.kind;
     for (const int exponent : { -60, -30, 30, 45, 75 })
     {
@@ -109,7 +109,7 @@ TEST(VisibilityOrder, IsTheSameInAnyUnitsOfLength)
       }
       Eigen::Matrix4d scaledVp = scene.viewProjection;
       scaledVp.leftCols<3>() /= factor;
-      const Viewpoint scaledViewpoint = viewpointOf(scaledVp);
+      const Viewpoint scaledViewpoint = viewpointOf(scaledVp, scaledBoxes);
       ASSERT_EQ(scaledViewpoint.perspective, viewpoint.perspective) << "trial " << trial << ", 2^" << exponent;
       std::vector<int> scaledOrder;
       ASSERT_TRUE(visibilityOrder(scaledBoxes, scaledViewpoint, scaledOrder)) << "trial " << trial;
@@ -118,6 +118,40 @@ TEST(VisibilityOrder, IsTheSameInAnyUnitsOfLength)
     }
   }
   EXPECT_EQ(scaled, 10000);
+}
+
+// An orthographic matrix with rounding in row 3, where 0 is meant, puts its null vector's "eye"
+// 1e13 or more scene sizes away, on either side of the scene: it is still the orthographic view.
+// Seen from such an eye on the far side, the order came out back to front.
+TEST(VisibilityOrder, RoundingInAnOrthographicMatrixKeepsItsOrder)
+{
+  RandomCaseGenerator generator(1005);
+  int perturbed = 0;
+  for (int trial = 0; trial < 4000 && perturbed < 2000; ++trial)
+  {
+    const OrderScene scene = orderScene(generator, trial);
+    if (scene.kind.rfind("orthographic", 0) != 0)
+    {
+      continue;
+    }
+    std::vector<int> order;
+    ASSERT_TRUE(visibilityOrder(scene.boxes, viewpointOf(scene.viewProjection, scene.boxes), order));
+    for (const double rounding : { 1e-17, -1e-17, 1e-14, -1e-14 })
+    {
+      for (int column = 0; column < 3; ++column)
+      {
+        Eigen::Matrix4d noisy = scene.viewProjection;
+        noisy(3, column) = rounding;
+        const Viewpoint viewpoint = viewpointOf(noisy, scene.boxes);
+        ASSERT_FALSE(viewpoint.perspective) << "trial " << trial << ", row 3 column " << column << " " << rounding;
+        std::vector<int> noisyOrder;
+        ASSERT_TRUE(visibilityOrder(scene.boxes, viewpoint, noisyOrder));
+        ASSERT_EQ(noisyOrder, order) << "trial " << trial << ", row 3 column " << column << " " << rounding;
+        ++perturbed;
+      }
+    }
+  }
+  EXPECT_GE(perturbed, 2000);
 }
 
 TEST(VisibilityOrder, EmptyBoxesComeLastAndOverlapsHaveNoOrder)
