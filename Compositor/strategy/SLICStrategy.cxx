@@ -166,16 +166,17 @@ void SLICStrategy::finishAfterFailure(
   }
   Communicator& comm = communicator();
   const int receiveSlots = 2 * comm.size();
-  // Empty messages need no send buffers, and they may be what failed. The receive buffers go too
-  // when no receive points into them, so that the peers' messages can be received and dropped.
-  for (std::vector<uint8_t>* buffer : { &pieceSendBuffer_, &resultSendBuffer_, &blendScratch_ })
-  {
-    std::vector<uint8_t>().swap(*buffer);
-  }
   if (progress_.receivesPostedTo == 0)
   {
-    std::vector<uint8_t>().swap(pieceReceiveBuffer_);
-    std::vector<uint8_t>().swap(resultReceiveBuffer_);
+    // No request points into any buffer yet (sends are posted after every receive): the buffers
+    // may be what failed, and empty messages need none, so what was allocated goes back, and the
+    // peers' messages can be received and dropped. Once a receive is posted, every buffer stays
+    // until the requests into it complete.
+    for (std::vector<uint8_t>* buffer :
+      { &pieceSendBuffer_, &pieceReceiveBuffer_, &resultSendBuffer_, &resultReceiveBuffer_, &blendScratch_ })
+    {
+      std::vector<uint8_t>().swap(*buffer);
+    }
     computeSchedule(frame); // only the plan: the failure may have come before it
     hostRank_ = frame.description.hostRank;
     planSLICExchange(

@@ -5,20 +5,20 @@
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
+#include "vtkCellType.h"
+#include "vtkCellTypes.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkDataSetMapper.h"
-#include "vtkGlyph3DMapper.h"
-#include "vtkNew.h"
 #include "vtkFloatArray.h"
+#include "vtkGlyph3DMapper.h"
 #include "vtkMath.h"
-#include "vtkMPICommunicator.h"
-#include "vtkMPI.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMPI.h"
+#include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -495,8 +495,9 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(SizeMismatch);
   }
-  // Bounds without a camera cannot be projected: the footprints would come from the identity.
-  if ((ordered || boundsSet(this->LocalBounds)) && !this->Renderer)
+  // Bounds without a camera cannot be projected: SLIC's footprints would come from the identity.
+  const bool slicFootprints = slic::algorithmNamed(this->Algorithm) == slic::Algorithm::SLIC;
+  if ((ordered || (slicFootprints && boundsSet(this->LocalBounds))) && !this->Renderer)
   {
     problems.report(NoRenderer);
   }
@@ -506,7 +507,7 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
     problems.report(MissingDepth);
   }
   // Only SLIC's footprints rest on the bounds; the other strategies send every pixel.
-  if (slic::algorithmNamed(this->Algorithm) == slic::Algorithm::SLIC)
+  if (slicFootprints)
   {
     if (this->DrawsOutsideBounds || this->PropsOutsideLocalBounds())
     {

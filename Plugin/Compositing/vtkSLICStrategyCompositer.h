@@ -71,7 +71,7 @@ public:
   ///@{
   /**
    * The renderer whose active camera and size describe the images (needed in ordered mode, and
-   * wherever LocalBounds are set).
+   * by SLIC wherever LocalBounds are set).
    */
   virtual void SetRenderer(vtkRenderer* renderer);
   vtkGetObjectMacro(Renderer, vtkRenderer);
