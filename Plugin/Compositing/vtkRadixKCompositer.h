@@ -20,7 +20,8 @@ public:
 
   ///@{
   /**
-   * The largest round, at least 2 (a smaller value is an error when compositing). Default 8.
+   * The largest round, at least 2: with a smaller value every rank's frame falls back to the
+   * reference strategy (FELL_BACK, the reason in GetLastFallbackReason). Default 8.
    */
   vtkSetMacro(RadixK, int);
   int GetRadixK() const override { return this->RadixK; }

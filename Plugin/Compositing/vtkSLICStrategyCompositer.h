@@ -110,8 +110,9 @@ public:
    * Lossless compression of every message after packing: COMPRESSION_OFF, COMPRESSION_LZ4,
    * COMPRESSION_ZSTD, or COMPRESSION_AUTO (the default), which chooses per frame from the
    * measured link and codec, the same on every rank: a codec on links slower than it, none on
-   * shared memory. The reference strategy never compresses. Any other value is an error on
-   * every rank.
+   * shared memory. The reference strategy never compresses. Any other value is refused on every
+   * rank: the frame falls back to the reference strategy (LastFrameStatus FELL_BACK, the reason
+   * in GetLastFallbackReason, warned once), which composites it right.
    */
   enum CompressionValues
   {
