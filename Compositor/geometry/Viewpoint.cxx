@@ -43,11 +43,10 @@ Viewpoint orthographic(const Eigen::Matrix4d& viewProjection, const Eigen::Vecto
   viewpoint.direction = direction;
   return viewpoint;
 }
-} // namespace
 
-Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection)
+// viewpointOf(viewProjection) from its null vector eye.
+Viewpoint viewpointFromEye(const Eigen::Matrix4d& viewProjection, const Eigen::Vector4d& eye)
 {
-  const Eigen::Vector4d eye = nullVectorOfRows(viewProjection, 0, 1, 3);
   // eye.w() is the determinant of the first three columns of rows 0, 1 and 3, zero when row 3 has
   // no x, y or z (orthographic). It is compared with its bound, the product of those rows' lengths,
   // so that the answer depends on neither the world's units nor its origin (against the eye's
@@ -63,10 +62,17 @@ Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection)
   viewpoint.eye = eye.head<3>() / eye.w();
   return viewpoint;
 }
+} // namespace
+
+Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection)
+{
+  return viewpointFromEye(viewProjection, nullVectorOfRows(viewProjection, 0, 1, 3));
+}
 
 Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection, const std::vector<Box>& scene)
 {
-  const Viewpoint viewpoint = viewpointOf(viewProjection);
+  const Eigen::Vector4d eye = nullVectorOfRows(viewProjection, 0, 1, 3);
+  const Viewpoint viewpoint = viewpointFromEye(viewProjection, eye);
   Box all;
   for (const Box& box : scene)
   {
@@ -82,7 +88,7 @@ Viewpoint viewpointOf(const Eigen::Matrix4d& viewProjection, const std::vector<B
   }
   const double size = (all.max - all.min).norm();
   const double distance = (viewpoint.eye - 0.5 * (all.min + all.max)).norm();
-  return size > 0.0 && distance > 1e12 * size ? orthographic(viewProjection, nullVectorOfRows(viewProjection, 0, 1, 3)) : viewpoint;
+  return size > 0.0 && distance > 1e12 * size ? orthographic(viewProjection, eye) : viewpoint;
 }
 
 } // namespace slic

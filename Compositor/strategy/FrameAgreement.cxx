@@ -127,11 +127,12 @@ void checkOwnDescription(const FrameDescription& frame, int ranks, ProblemSet& p
   }
 }
 
-AgreementRecord recordOf(const FrameDescription& frame, PixelFormat format, int rank, ProblemSet problems)
+AgreementRecord recordOf(
+  const FrameDescription& frame, PixelFormat format, uint64_t strategyChecksum, int rank, ProblemSet problems)
 {
   AgreementRecord record;
   record.problems = problems.bits();
-  record.sharedHash = sharedHash(frame, format);
+  record.sharedHash = checksum(sharedHash(frame, format), &strategyChecksum, sizeof(strategyChecksum));
   const bool everyRank = frame.boundsScope == FrameDescription::BoundsScope::EveryRank;
   record.boundsHash = everyRank ? boundsHash(frame.bounds) : 0;
   std::memcpy(record.viewProjection, frame.viewProjection.data(), sizeof(record.viewProjection));
@@ -406,8 +407,7 @@ void agreeOnFrame(Communicator& communicator, const FrameDescription& frame, con
     // Without room for the records this rank cannot join the agreement its peers wait in.
     communicator.abort("SLIC: rank " + std::to_string(rank) + " cannot allocate the frame's agreement records");
   }
-  AgreementRecord mine = recordOf(frame, local.format, rank, problems);
-  mine.sharedHash = checksum(mine.sharedHash, &strategyChecksum, sizeof(strategyChecksum));
+  AgreementRecord mine = recordOf(frame, local.format, strategyChecksum, rank, problems);
   if (support.measuresDrawnRegion)
   {
     try

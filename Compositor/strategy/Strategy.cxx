@@ -46,9 +46,9 @@ const PreparedFrame& Strategy::agree(
   const FrameDescription& frame, const ConstImageView& local, const ImageView& result, ProblemSet callerProblems)
 {
   const double start = communicator_.now();
-  const char* const name = support().name;
-  const uint64_t strategy = checksum(agreedOptions_, name, std::strlen(name));
-  agreeOnFrame(communicator_, frame, local, result, support(), strategy, callerProblems, prepared_);
+  const StrategySupport supported = support();
+  const uint64_t strategy = checksum(agreedOptions_, supported.name, std::strlen(supported.name));
+  agreeOnFrame(communicator_, frame, local, result, supported, strategy, callerProblems, prepared_);
   prepared_.agreementSeconds = communicator_.now() - start;
   return prepared_;
 }

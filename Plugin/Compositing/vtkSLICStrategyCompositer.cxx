@@ -153,6 +153,23 @@ double widestPointOrLine(vtkActor* actor)
   return std::max(points ? double(property->GetPointSize()) : 0.0, lines ? double(property->GetLineWidth()) : 0.0);
 }
 
+// Whether test holds for some visible prop of the renderer.
+template <typename Test>
+bool anyVisibleProp(vtkRenderer* renderer, Test&& test)
+{
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator next;
+  props->InitTraversal(next);
+  while (vtkProp* prop = props->GetNextProp(next))
+  {
+    if (prop->GetVisibility() && test(prop))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool boundsSet(const double* b)
 {
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];
@@ -421,23 +438,11 @@ bool vtkSLICStrategyCompositer::PropsOutsideLocalBounds()
   // What ComputeVisiblePropBounds leaves out: props that do not count in bounds (UseBounds off),
   // whose own bounds still say where they draw, and props without bounds (2D actors: text, scalar
   // bars), which draw wherever they are placed on the image.
-  vtkPropCollection* props = this->Renderer->GetViewProps();
-  vtkCollectionSimpleIterator next;
-  props->InitTraversal(next);
-  while (vtkProp* prop = props->GetNextProp(next))
-  {
-    if (!prop->GetVisibility())
-    {
-      continue;
-    }
+  return anyVisibleProp(this->Renderer, [&](vtkProp* prop) {
     const double* bounds = prop->GetBounds();
-    if (!bounds || (!prop->GetUseBounds() && vtkMath::AreBoundsInitialized(bounds) &&
-                     !boundsHold(this->LocalBounds, bounds)))
-    {
-      return true;
-    }
-  }
-  return false;
+    return !bounds ||
+      (!prop->GetUseBounds() && vtkMath::AreBoundsInitialized(bounds) && !boundsHold(this->LocalBounds, bounds));
+  });
 }
 
 bool vtkSLICStrategyCompositer::DrawsWiderThanMargin()
@@ -453,18 +458,10 @@ bool vtkSLICStrategyCompositer::DrawsWiderThanMargin()
     window->GetTileScale(tileScale);
   }
   const double widestHeld = 2.0 * std::max(this->MarginPixels, 0) / std::max({ tileScale[0], tileScale[1], 1 });
-  vtkPropCollection* props = this->Renderer->GetViewProps();
-  vtkCollectionSimpleIterator next;
-  props->InitTraversal(next);
-  while (vtkProp* prop = props->GetNextProp(next))
-  {
+  return anyVisibleProp(this->Renderer, [&](vtkProp* prop) {
     auto* actor = vtkActor::SafeDownCast(prop);
-    if (actor && actor->GetVisibility() && widestPointOrLine(actor) > widestHeld)
-    {
-      return true;
-    }
-  }
-  return false;
+    return actor && widestPointOrLine(actor) > widestHeld;
+  });
 }
 
 void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBuf)

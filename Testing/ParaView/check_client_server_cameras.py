@@ -103,8 +103,7 @@ def check_camera(checks, worst, args, case, views, bounds):
     # A camera that looks away from the volume sees nothing, and then nothing is sent, rightly. A
     # magnified screenshot is rendered in tiles, and the statistics are the last tile's, which may
     # show nothing.
-    tiled = any(r > s for r, s in zip(case["resolution"], case["size"]))
-    shows_data = bool((abs(reference - reference[0]) > 16).any()) and not tiled
+    shows_data = bool((abs(reference - reference[0]) > 16).any()) and not rs.tiled(case)
     if stats["parallel"] != 1 or (stats["bytes"] <= 0 and shows_data):
         problems.append(f"the server's ranks did not composite ({stats['bytes']} bytes sent)")
     if states["RenderView"] != states["SLICRenderView"]:

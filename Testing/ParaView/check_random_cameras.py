@@ -318,8 +318,7 @@ def run_glyphs(results, pair, sources, cases):
         case = results.settle(view, case, bounds)
         compare_with_direct_send(results, view, case, bounds, lambda: simple.Render(view), beyond=0.0)
         status = pv_scene.statistics(view)["status"]
-        tiled = any(r > s for r, s in zip(case["resolution"], case["size"]))
-        if results.root and status != (0 if held else 1) and not (held and tiled):
+        if results.root and status != (0 if held else 1) and not (held and rs.tiled(case)):
             results.checks.expect(False, f"{rs.describe(case)}: margin {view.MarginPixels}, status {status}"
                                          " (0 composited, 1 fell back)")
     view.MarginPixels = 1

@@ -76,6 +76,11 @@ def screenshot_resolution(rng, size):
     return [max(16, round(rng.choice(factors) * s)) for s in size]
 
 
+def tiled(case):
+    """Whether ParaView renders the case's screenshot in tiles: larger than the view on some axis."""
+    return any(r > s for r, s in zip(case.get("resolution", case["size"]), case["size"]))
+
+
 def describe(case):
     extra = {"view-up": lambda: f"view up {case['up_angle']} deg off the view direction",
              "view-angle": lambda: f"view angle {case['view_angle']}",
