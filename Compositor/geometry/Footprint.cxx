@@ -30,9 +30,12 @@ void HullEdges::assign(const Polygon& hull)
   yMin_ = std::numeric_limits<double>::infinity();
   yMax_ = -std::numeric_limits<double>::infinity();
   const size_t n = hull.size();
+  leftmost_ = rightmost_ = n > 0 ? hull.front() : Point2(0.0, 0.0);
   for (size_t i = 0; i < n; ++i)
   {
     const Point2& a = hull[i];
+    leftmost_ = a.x() < leftmost_.x() ? a : leftmost_;
+    rightmost_ = a.x() > rightmost_.x() ? a : rightmost_;
     const Point2& b = hull[(i + 1) % n];
     // Always interpolate from the lower end so that an edge gives one x for one yc, whoever asks.
     const Point2& low = a.y() <= b.y() ? a : b;
@@ -69,15 +72,15 @@ bool HullEdges::extentAt(double yc, double& xLeft, double& xRight) const
   return xLeft <= xRight;
 }
 
-// The rows y of [begin, end) whose centre line meets the edge, [first, last): the same test as
+// The rows y of [begin, end) whose line y + offset meets the edge, [first, last): the same test as
 // extentAt's, found by bisection since it holds on one run of rows (NaN ends: on all of them).
-void HullEdges::crossedRows(const Edge& edge, int32_t begin, int32_t end, int32_t& first, int32_t& last)
+void HullEdges::crossedRows(const Edge& edge, int32_t begin, int32_t end, double offset, int32_t& first, int32_t& last)
 {
   const auto firstRow = [&](int32_t lo, int32_t hi, auto&& reached) {
     while (lo < hi)
     {
       const int32_t mid = lo + (hi - lo) / 2;
-      if (reached(mid + 0.5))
+      if (reached(mid + offset))
       {
         hi = mid;
       }
@@ -92,7 +95,8 @@ void HullEdges::crossedRows(const Edge& edge, int32_t begin, int32_t end, int32_
   last = firstRow(first, end, [&](double yc) { return yc > edge.yHigh; });
 }
 
-void HullEdges::extentsOfRows(int32_t begin, int32_t end, std::vector<double>& left, std::vector<double>& right) const
+void HullEdges::extentsOfRows(
+  int32_t begin, int32_t end, std::vector<double>& left, std::vector<double>& right, double offset) const
 {
   left.assign(end - begin, std::numeric_limits<double>::infinity());
   right.assign(end - begin, -std::numeric_limits<double>::infinity());
@@ -100,7 +104,7 @@ void HullEdges::extentsOfRows(int32_t begin, int32_t end, std::vector<double>& l
   for (const Edge& edge : edges_)
   {
     int32_t first, last;
-    crossedRows(edge, begin, end, first, last);
+    crossedRows(edge, begin, end, offset, first, last);
     double* l = left.data();
     double* r = right.data();
     if (edge.yLow == edge.yHigh)
@@ -114,7 +118,7 @@ void HullEdges::extentsOfRows(int32_t begin, int32_t end, std::vector<double>& l
     }
     for (int32_t y = first; y < last; ++y)
     {
-      const double x = edge.xLow + ((y + 0.5) - edge.yLow) * edge.slope;
+      const double x = edge.xLow + ((y + offset) - edge.yLow) * edge.slope;
       l[y - begin] = std::min(l[y - begin], x);
       r[y - begin] = std::max(r[y - begin], x);
     }
@@ -162,43 +166,120 @@ int64_t Footprint::pixelCount() const
   return count;
 }
 
-// The covered columns of rows [begin, end), into out[y - begin].
-void Footprint::coveredColumns(int32_t begin, int32_t end, int width, int margin, RowInterval* out)
+// Row y's slab is the band of the hull within margin + slack of its centre line, bounded by the
+// lines y' = (y - margin) + lowOffset and y' = (y + margin) + highOffset. The footprint's row is the
+// slab's extent, widened by margin + slack. The hull's left boundary is convex in y' and its right
+// concave, so the slab reaches furthest left at one of its lines or at the hull's leftmost vertex,
+// and furthest right at a line or the rightmost vertex; a line below or above the hull stands for
+// the hull's bottom or top.
+struct Footprint::Slabs
 {
-  edges_.extentsOfRows(begin, end, left_, right_);
+  int32_t begin, end, margin;
+  double lowOffset, highOffset;
+  double low(int32_t y) const { return (y - margin) + lowOffset; }
+  double high(int32_t y) const { return (y + margin) + highOffset; }
+  bool holds(int32_t y, double yc) const { return low(y) <= yc && yc <= high(y); }
+};
+
+// The lines' extents where they miss the hull: its bottom's below it, its top's above it.
+void Footprint::standIn(int32_t first, double offset, std::vector<double>& left, std::vector<double>& right) const
+{
+  double bottomLeft, bottomRight, topLeft, topRight;
+  edges_.extentAt(edges_.yMin(), bottomLeft, bottomRight);
+  edges_.extentAt(edges_.yMax(), topLeft, topRight);
+  const int32_t count = static_cast<int32_t>(left.size());
+  for (int32_t i = 0; i < count && (first + i) + offset < edges_.yMin(); ++i)
+  {
+    left[i] = bottomLeft;
+    right[i] = bottomRight;
+  }
+  for (int32_t i = count - 1; i >= 0 && (first + i) + offset > edges_.yMax(); --i)
+  {
+    left[i] = topLeft;
+    right[i] = topRight;
+  }
+}
+
+// The footprint's columns of rows [begin, end), into out[y - begin]: the pixels whose centre lies
+// within margin + slack (Chebyshev) of the hull.
+void Footprint::dilatedColumns(int32_t begin, int32_t end, int width, int margin, double slack, RowInterval* out)
+{
+  const Slabs slabs{ begin, end, margin, 0.5 - slack, 0.5 + slack };
+  const bool oneLine = margin == 0 && slack == 0.0;
+  edges_.extentsOfRows(begin - margin, end - margin, left_, right_, slabs.lowOffset);
+  standIn(begin - margin, slabs.lowOffset, left_, right_);
+  if (!oneLine)
+  {
+    edges_.extentsOfRows(begin + margin, end + margin, highLeft_, highRight_, slabs.highOffset);
+    standIn(begin + margin, slabs.highOffset, highLeft_, highRight_);
+  }
+  const double* lowLeft = left_.data();
+  const double* lowRight = right_.data();
+  const double* highLeft = oneLine ? lowLeft : highLeft_.data();
+  const double* highRight = oneLine ? lowRight : highRight_.data();
   // Clamp before converting so that far-off hull coordinates cannot overflow an int.
-  const double lowest = -1.0 - margin;
-  const double highest = width + 1.0 + margin;
+  const double reach = margin + slack;
+  const double lowest = -1.0 - reach, highest = width + 1.0 + reach;
+  const auto firstColumn = [&](double x) {
+    return std::max(ceilToInt(std::clamp(x, lowest, highest) - reach - 0.5), 0);
+  };
+  const auto endColumn = [&](double x) {
+    return std::min(floorToInt(std::clamp(x, lowest, highest) + reach - 0.5) + 1, width);
+  };
+  // Every row by its lines, in a loop without branches; then the few rows whose slab holds the
+  // leftmost or rightmost vertex.
   for (int32_t i = 0; i < end - begin; ++i)
   {
-    if (!(left_[i] <= right_[i]))
+    out[i].x0 = firstColumn(std::min(lowLeft[i], highLeft[i]));
+    out[i].x1 = endColumn(std::max(lowRight[i], highRight[i]));
+  }
+  const Point2 leftmost = edges_.leftmost(), rightmost = edges_.rightmost();
+  forRowsHolding(slabs, leftmost.y(), [&](int32_t i) { out[i].x0 = firstColumn(leftmost.x()); });
+  forRowsHolding(slabs, rightmost.y(), [&](int32_t i) { out[i].x1 = endColumn(rightmost.x()); });
+  // Rows whose slab misses the hull, which rounding can leave at either end.
+  for (int32_t y = begin; y < end && slabs.high(y) < edges_.yMin(); ++y)
+  {
+    out[y - begin] = {};
+  }
+  for (int32_t y = end - 1; y >= begin && slabs.low(y) > edges_.yMax(); --y)
+  {
+    out[y - begin] = {};
+  }
+}
+
+// Calls visit(y - begin) for the rows y of [begin, end) whose slab holds the line y' = yc.
+template <typename Visit>
+void Footprint::forRowsHolding(const Slabs& slabs, double yc, Visit&& visit)
+{
+  // low(y) <= yc <= high(y) for y in about [yc - margin - 1, yc + margin]: test a row more on each side.
+  const double from = std::clamp(std::floor(yc) - slabs.margin - 2.0, double(slabs.begin), double(slabs.end));
+  const double to = std::clamp(std::ceil(yc) + slabs.margin + 2.0, double(slabs.begin), double(slabs.end));
+  for (int32_t y = static_cast<int32_t>(from); y < static_cast<int32_t>(to); ++y)
+  {
+    if (slabs.holds(y, yc))
     {
-      out[i] = {};
-      continue;
+      visit(y - slabs.begin);
     }
-    const double xLeft = std::clamp(left_[i], lowest, highest);
-    const double xRight = std::clamp(right_[i], lowest, highest);
-    // Only pixels within the margin of the viewport can reach it through dilation; keeping the
-    // others out keeps the row-hull rule from joining far-off pixels across rows.
-    out[i].x0 = std::max(ceilToInt(xLeft - 0.5), -margin);
-    out[i].x1 = std::min(floorToInt(xRight - 0.5) + 1, width + margin);
   }
 }
 
 void Footprint::rasterize(const Polygon& hull, int width, int height, int margin, RowRange window)
 {
   clear();
-  if (hull.empty() || width <= 0 || height <= 0)
+  // projectBox's hulls are finite; NaN would make every comparison below false.
+  const auto finite = [](const Point2& vertex) { return vertex.allFinite(); };
+  if (hull.empty() || width <= 0 || height <= 0 || !std::all_of(hull.begin(), hull.end(), finite))
   {
     return;
   }
   edges_.assign(hull);
-  const double yMin = edges_.yMin(), yMax = edges_.yMax();
-  // Rows whose centre line meets the hull, clamped (as doubles) to the dilated viewport.
+  const double slack = margin > 0 ? MarginSlackPixels : 0.0;
+  // Rows whose centre line lies within margin + slack of the hull, with the hull's rows clamped
+  // (as doubles) to the dilated viewport.
   const double lowest = -1.0 - margin;
   const double highest = height + 1.0 + margin;
-  const int32_t rawBegin = static_cast<int32_t>(std::ceil(std::clamp(yMin, lowest, highest) - 0.5));
-  const int32_t rawEnd = static_cast<int32_t>(std::floor(std::clamp(yMax, lowest, highest) - 0.5)) + 1;
+  const int32_t rawBegin = static_cast<int32_t>(std::ceil(std::clamp(edges_.yMin(), lowest, highest) - 0.5 - slack));
+  const int32_t rawEnd = static_cast<int32_t>(std::floor(std::clamp(edges_.yMax(), lowest, highest) - 0.5 + slack)) + 1;
   const int32_t begin = std::max({ rawBegin - margin, window.begin, 0 });
   const int32_t end = std::min({ rawEnd + margin, window.end, static_cast<int32_t>(height) });
   if (begin >= end)
@@ -206,45 +287,11 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
     return;
   }
   first_ = begin;
-  if (margin == 0)
-  {
-    // No dilation: the covered columns are the footprint.
-    rows_.resize(end - begin);
-    coveredColumns(begin, end, width, 0, rows_.data());
-    for (RowInterval& row : rows_)
-    {
-      row = row.isEmpty() ? RowInterval{} : row;
-    }
-    trimEmptyRows();
-    return;
-  }
-  const int32_t undilatedBegin = std::max(rawBegin, begin - margin);
-  const int32_t undilatedEnd = std::min(rawEnd, end + margin);
-  undilated_.resize(std::max(0, undilatedEnd - undilatedBegin));
-  coveredColumns(undilatedBegin, std::max(undilatedBegin, undilatedEnd), width, margin, undilated_.data());
-
   rows_.resize(end - begin);
-  for (int32_t y = begin; y < end; ++y)
+  dilatedColumns(begin, end, width, margin, slack, rows_.data());
+  for (RowInterval& row : rows_)
   {
-    RowInterval dilated{ std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min() };
-    const int32_t from = std::max(y - margin, undilatedBegin);
-    const int32_t to = std::min(y + margin + 1, undilatedEnd);
-    for (int32_t source = from; source < to; ++source)
-    {
-      const RowInterval& row = undilated_[source - undilatedBegin];
-      if (!row.isEmpty())
-      {
-        dilated.x0 = std::min(dilated.x0, row.x0);
-        dilated.x1 = std::max(dilated.x1, row.x1);
-      }
-    }
-    RowInterval& out = rows_[y - begin];
-    out.x0 = std::max(dilated.x0 - margin, 0);
-    out.x1 = std::min(dilated.x1 + margin, static_cast<int32_t>(width));
-    if (out.isEmpty())
-    {
-      out = {};
-    }
+    row = row.isEmpty() ? RowInterval{} : row;
   }
   trimEmptyRows();
 }

@@ -2,9 +2,10 @@
 // The pixels a rank's hull covers, one interval per row.
 //
 // Pixel (x, y) is covered when its centre (x + 0.5, y + 0.5) lies in the closed hull. With a
-// margin m, only covered pixels within m of the viewport count, and the footprint of row y is
-// [min x0 - m, max x1 + m) over their rows y - m .. y + m, clipped to the viewport: a conservative
-// dilation that keeps every row a single interval.
+// margin m > 0 the footprint is the pixels whose centre lies within m + MarginSlackPixels of the
+// hull in the maximum norm: the hull dilated by that square, so that a point or line drawn s / 2
+// <= m pixels around any point of the hull stays inside. Each row is one interval, since the
+// dilated hull is convex.
 #include "geometry/ConvexHull.h"
 
 #include <cstdint>
@@ -12,6 +13,10 @@
 
 namespace slic
 {
+
+// What a margin holds beyond its whole pixels: the rasterizer's sub-pixel snapping of a vertex (at
+// least 4 bits, so 1/32 pixel) and float rounding of its position.
+constexpr double MarginSlackPixels = 1.0 / 16.0;
 
 struct RowInterval
 {
@@ -48,12 +53,16 @@ public:
   void assign(const Polygon& hull);
   // The closed polygon's extent on the line y = yc; false when the line misses it.
   bool extentAt(double yc, double& xLeft, double& xRight) const;
-  // extentAt(y + 0.5) for rows [begin, end), bit for bit, into left[y - begin] and
+  // extentAt(y + offset) for rows [begin, end), bit for bit, into left[y - begin] and
   // right[y - begin] (left > right where the line misses). Edge by edge rather than row by row:
   // each edge visits only the rows it crosses, in a loop without branches.
-  void extentsOfRows(int32_t begin, int32_t end, std::vector<double>& left, std::vector<double>& right) const;
+  void extentsOfRows(int32_t begin, int32_t end, std::vector<double>& left, std::vector<double>& right,
+    double offset = 0.5) const;
   double yMin() const { return yMin_; }
   double yMax() const { return yMax_; }
+  // The first vertex of least x, and of greatest x.
+  Point2 leftmost() const { return leftmost_; }
+  Point2 rightmost() const { return rightmost_; }
 
 private:
   struct Edge
@@ -61,9 +70,10 @@ private:
     double yLow, yHigh, xLow, slope; // x = xLow + (yc - yLow) * slope; slope 0 and both ends for horizontal
     double xHigh;
   };
-  static void crossedRows(const Edge& edge, int32_t begin, int32_t end, int32_t& first, int32_t& last);
+  static void crossedRows(const Edge& edge, int32_t begin, int32_t end, double offset, int32_t& first, int32_t& last);
   std::vector<Edge> edges_;
   double yMin_ = 0.0, yMax_ = -1.0;
+  Point2 leftmost_, rightmost_;
 };
 
 class Footprint
@@ -85,14 +95,18 @@ public:
   int64_t pixelCount() const;
 
 private:
-  void coveredColumns(int32_t begin, int32_t end, int width, int margin, RowInterval* out);
+  struct Slabs;
+  void dilatedColumns(int32_t begin, int32_t end, int width, int margin, double slack, RowInterval* out);
+  void standIn(int32_t first, double offset, std::vector<double>& left, std::vector<double>& right) const;
+  template <typename Visit>
+  static void forRowsHolding(const Slabs& slabs, double yc, Visit&& visit);
   void trimEmptyRows();
 
   int32_t first_ = 0;
   std::vector<RowInterval> rows_;
-  std::vector<RowInterval> undilated_; // scratch, reused
-  HullEdges edges_;                    // scratch, reused
-  std::vector<double> left_, right_;   // scratch, reused: the hull's extent on each row
+  // Scratch, reused: the hull's edges, and its extent on the lines below and above each row.
+  HullEdges edges_;
+  std::vector<double> left_, right_, highLeft_, highRight_;
 };
 
 } // namespace slic

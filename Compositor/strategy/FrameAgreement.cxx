@@ -328,8 +328,9 @@ void drawnRegionScan(const Box& box, const Eigen::Matrix4d& ownCamera, int width
       }
     }
   }
-  // A margin past the image's size dilates to the whole image already; capped, it cannot overflow.
-  scanned.rasterize(convexHull(corners), width, height, std::min(margin, width + height), { 0, height });
+  // The whole margin, however wide: a hull far off the image reaches into it through the margin.
+  // The frame's checks (MarginOutOfRange) keep it within the footprints' int32 coordinates.
+  scanned.rasterize(convexHull(corners), width, height, margin, { 0, height });
 }
 
 namespace

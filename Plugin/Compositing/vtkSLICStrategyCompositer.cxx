@@ -54,6 +54,7 @@ const slic::Problem OutOfMemory = slic::callerProblem(6);
 const slic::Problem DrawnOutsideBounds = slic::callerProblem(7);
 const slic::Problem NoMemoryForRGBA = slic::callerProblem(8);
 const slic::Problem WiderThanMargin = slic::callerProblem(9);
+const slic::Problem BackgroundNotTransparentBlack = slic::callerProblem(10);
 
 const char* describe(slic::Problem problem)
 {
@@ -73,6 +74,10 @@ const char* describe(slic::Problem problem)
     "a rank could not allocate the RGBA copy of its RGB pBuf",
     "a rank draws points or lines more than twice MarginPixels wide, whose pixels reach past its "
     "footprint (raise MarginPixels to half the widest PointSize or LineWidth)",
+    "ordered compositing blends every rank's background into the image: render on transparent black "
+    "(the renderer's SetBackground(0, 0, 0) and SetBackgroundAlpha(0), no gradient or textured "
+    "background, as vtkSynchronizedRenderers' FixBackground does) and put the background under the "
+    "composited image",
   };
   const int index = int(problem) - int(slic::Problem::FirstCaller);
   return index >= 0 && index < int(std::size(texts)) ? texts[index] : nullptr;
@@ -168,6 +173,15 @@ bool anyVisibleProp(vtkRenderer* renderer, Test&& test)
     }
   }
   return false;
+}
+
+// Whether the renderer clears to transparent black, the identity of the over operator: any other
+// background is in every rank's image and would be blended once per rank.
+bool clearsToTransparentBlack(vtkRenderer* renderer)
+{
+  const double* color = renderer->GetBackground();
+  return color[0] == 0.0 && color[1] == 0.0 && color[2] == 0.0 && renderer->GetBackgroundAlpha() == 0.0 &&
+    !renderer->GetGradientBackground() && !renderer->GetTexturedBackground();
 }
 
 bool boundsSet(const double* b)
@@ -497,6 +511,10 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   if ((ordered || (slicFootprints && boundsSet(this->LocalBounds))) && !this->Renderer)
   {
     problems.report(NoRenderer);
+  }
+  if (ordered && this->Renderer && !clearsToTransparentBlack(this->Renderer))
+  {
+    problems.report(BackgroundNotTransparentBlack);
   }
   const bool depthUsable = zBuf && zBuf->GetNumberOfComponents() == 1 && zBuf->GetNumberOfTuples() >= pixels;
   if (!ordered && !depthUsable)

@@ -7,6 +7,8 @@
 #include "schedule/ScheduleBuilder.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace slic::testing
@@ -29,8 +31,7 @@ private:
   std::ostringstream text_;
 };
 
-// Per rank and row: the columns certainly covered and the columns possibly covered, after the
-// footprint's dilation rule.
+// Per rank and row: the columns certainly covered and the columns possibly covered.
 struct BruteForceRows
 {
   std::vector<RowInterval> certain;  // [rank * height + y]
@@ -46,6 +47,8 @@ RowInterval extend(RowInterval row, int32_t x)
   return { std::min(row.x0, x), std::max(row.x1, x + 1) };
 }
 
+// The pixels within margin (in the maximum norm) of the given pixels, as whole-pixel steps: each
+// lies within margin of a pixel centre that the hull holds, so the footprint must hold them all.
 std::vector<RowInterval> dilate(const std::vector<RowInterval>& rows, int height, int width, int margin)
 {
   std::vector<RowInterval> out(rows.size());
@@ -68,18 +71,84 @@ std::vector<RowInterval> dilate(const std::vector<RowInterval>& rows, int height
   return out;
 }
 
-BruteForceRows bruteForce(const RandomCase& c, ScheduleTally& tally)
+// Whether the square of half-side r around p meets the closed convex polygon: whether no axis
+// separates them, among the square's two and the polygon's edge normals.
+bool squareMeetsPolygon(const Point2& p, double r, const Polygon& hull)
+{
+  const auto separates = [&](const Point2& axis) {
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const Point2& vertex : hull)
+    {
+      low = std::min(low, axis.dot(vertex));
+      high = std::max(high, axis.dot(vertex));
+    }
+    const double centre = axis.dot(p), half = r * (std::abs(axis.x()) + std::abs(axis.y()));
+    return high < centre - half || low > centre + half;
+  };
+  if (hull.empty() || separates(Point2(1.0, 0.0)) || separates(Point2(0.0, 1.0)))
+  {
+    return false;
+  }
+  for (size_t i = 0; i < hull.size(); ++i)
+  {
+    const Point2 edge = hull[(i + 1) % hull.size()] - hull[i];
+    const double length = edge.norm();
+    if (length > 0.0 && separates(Point2(-edge.y(), edge.x()) / length))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The footprint's definition for a margin, pixel by pixel: the centres within margin +
+// MarginSlackPixels of the hull, less (certain) or more (possible) a rounding tolerance.
+BruteForceRows dilatedHull(const RandomCase& c, const std::vector<Polygon>& hulls)
+{
+  BruteForceRows result;
+  result.certain.resize(hulls.size() * c.height);
+  result.possible.resize(hulls.size() * c.height);
+  const double reach = c.margin + MarginSlackPixels;
+  for (size_t rank = 0; rank < hulls.size(); ++rank)
+  {
+    double largest = 1.0;
+    for (const Point2& vertex : hulls[rank])
+    {
+      largest = std::max(largest, vertex.cwiseAbs().maxCoeff());
+    }
+    const double tolerance = 1e-9 * largest;
+    for (int y = 0; y < c.height; ++y)
+    {
+      for (int x = 0; x < c.width; ++x)
+      {
+        const Point2 centre(x + 0.5, y + 0.5);
+        const size_t index = rank * c.height + y;
+        if (squareMeetsPolygon(centre, reach - tolerance, hulls[rank]))
+        {
+          result.certain[index] = extend(result.certain[index], x);
+        }
+        if (squareMeetsPolygon(centre, reach + tolerance, hulls[rank]))
+        {
+          result.possible[index] = extend(result.possible[index], x);
+        }
+      }
+    }
+  }
+  return result;
+}
+
+// The ray cast through every pixel centre within margin of the viewport: the covered pixels
+// before any margin (rows -margin .. height + margin of each rank, in that order).
+BruteForceRows castRays(const RandomCase& c, ScheduleTally& tally)
 {
   const int ranks = int(c.boxes.size());
   const PixelRays rays(c.viewProjection, c.width, c.height);
   const double eps = 1e-9 * c.scale;
-  BruteForceRows result;
-  result.certain.resize(size_t(ranks) * c.height);
-  result.possible.resize(size_t(ranks) * c.height);
-  // Rows outside the viewport can reach into it through the margin, so cast them too.
   const int margin = c.margin;
-  std::vector<RowInterval> certain(size_t(ranks) * (c.height + 2 * margin));
-  std::vector<RowInterval> possible(certain.size());
+  const int rows = c.height + 2 * margin;
+  BruteForceRows result;
+  result.certain.resize(size_t(ranks) * rows);
+  result.possible.resize(result.certain.size());
   for (int y = -margin; y < c.height + margin; ++y)
   {
     for (int x = -margin; x < c.width + margin; ++x)
@@ -88,14 +157,14 @@ BruteForceRows bruteForce(const RandomCase& c, ScheduleTally& tally)
       for (int rank = 0; rank < ranks; ++rank)
       {
         const Coverage cover = coverage(ray, c.boxes[rank], eps);
-        const size_t index = size_t(rank) * (c.height + 2 * margin) + (y + margin);
+        const size_t index = size_t(rank) * rows + (y + margin);
         if (cover != Coverage::Outside)
         {
-          possible[index] = extend(possible[index], x);
+          result.possible[index] = extend(result.possible[index], x);
         }
         if (cover == Coverage::Inside)
         {
-          certain[index] = extend(certain[index], x);
+          result.certain[index] = extend(result.certain[index], x);
         }
         const bool inViewport = x >= 0 && y >= 0 && x < c.width && y < c.height;
         tally.ambiguous += inViewport && cover == Coverage::Ambiguous;
@@ -103,20 +172,21 @@ BruteForceRows bruteForce(const RandomCase& c, ScheduleTally& tally)
       }
     }
   }
-  for (int rank = 0; rank < ranks; ++rank)
-  {
-    const auto first = size_t(rank) * (c.height + 2 * margin);
-    std::vector<RowInterval> rowsCertain(certain.begin() + first, certain.begin() + first + c.height + 2 * margin);
-    std::vector<RowInterval> rowsPossible(possible.begin() + first, possible.begin() + first + c.height + 2 * margin);
-    const auto dilatedCertain = dilate(rowsCertain, c.height + 2 * margin, c.width, margin);
-    const auto dilatedPossible = dilate(rowsPossible, c.height + 2 * margin, c.width, margin);
-    for (int y = 0; y < c.height; ++y)
-    {
-      result.certain[size_t(rank) * c.height + y] = dilatedCertain[y + margin];
-      result.possible[size_t(rank) * c.height + y] = dilatedPossible[y + margin];
-    }
-  }
   return result;
+}
+
+// castRays' rows dilated by margin, clipped to the viewport: rows 0 .. height of each rank.
+std::vector<RowInterval> viewportRows(const RandomCase& c, const std::vector<RowInterval>& cast, int margin)
+{
+  const int rows = c.height + 2 * c.margin;
+  std::vector<RowInterval> out(c.boxes.size() * c.height);
+  for (size_t rank = 0; rank < c.boxes.size(); ++rank)
+  {
+    const std::vector<RowInterval> own(cast.begin() + rank * rows, cast.begin() + (rank + 1) * rows);
+    const std::vector<RowInterval> dilated = dilate(own, rows, c.width, margin);
+    std::copy(dilated.begin() + c.margin, dilated.begin() + c.margin + c.height, out.begin() + rank * c.height);
+  }
+  return out;
 }
 
 std::string describe(const RandomCase& c, int index)
@@ -127,27 +197,52 @@ std::string describe(const RandomCase& c, int index)
   return out.str();
 }
 
-std::string footprintsMatch(const RandomCase& c, const std::vector<Footprint>& footprints,
-  const BruteForceRows& brute, const std::string& what)
+// "" when every rank's footprint holds the certain columns of each row and lies within the
+// possible ones.
+std::string footprintsWithin(const RandomCase& c, const std::vector<Footprint>& footprints,
+  const std::vector<RowInterval>& certain, const std::vector<RowInterval>& possible, const std::string& what)
 {
-  for (size_t rank = 0; rank < c.boxes.size(); ++rank)
+  for (size_t rank = 0; rank < footprints.size(); ++rank)
   {
     for (int y = 0; y < c.height; ++y)
     {
       const RowInterval row = footprints[rank].row(y);
-      const RowInterval certain = brute.certain[rank * c.height + y];
-      const RowInterval possible = brute.possible[rank * c.height + y];
-      const bool holdsCertain = certain.isEmpty() || (row.x0 <= certain.x0 && row.x1 >= certain.x1);
-      const bool withinPossible = row.isEmpty() || (row.x0 >= possible.x0 && row.x1 <= possible.x1);
+      const RowInterval least = certain[rank * c.height + y];
+      const RowInterval most = possible[rank * c.height + y];
+      const bool holdsCertain = least.isEmpty() || (row.x0 <= least.x0 && row.x1 >= least.x1);
+      const bool withinPossible = row.isEmpty() || (row.x0 >= most.x0 && row.x1 <= most.x1);
       if (!(holdsCertain && withinPossible))
       {
         return Problem() << what << ", rank " << rank << ", row " << y << ": footprint [" << row.x0 << "," << row.x1
-        << ") certain [" << certain.x0 << "," << certain.x1 << ") possible [" << possible.x0 << ","
-        << possible.x1 << ")";
+                         << ") certain [" << least.x0 << "," << least.x1 << ") possible [" << most.x0 << ","
+                         << most.x1 << ")";
       }
     }
   }
   return "";
+}
+
+// The hulls' footprints without a margin against the ray cast, which shares no code with
+// projection or hulls; with the margin, against the dilation of the cast's covered pixels (which
+// the footprint must hold) and the margin's definition on the hulls (pixel by pixel).
+std::string footprintsMatch(const RandomCase& c, const std::vector<Polygon>& hulls,
+  const std::vector<Footprint>& footprints, ScheduleTally& tally, const std::string& what)
+{
+  const BruteForceRows cast = castRays(c, tally);
+  std::vector<Footprint> undilated(hulls.size());
+  for (size_t rank = 0; rank < hulls.size(); ++rank)
+  {
+    undilated[rank].rasterize(hulls[rank], c.width, c.height, 0, { 0, c.height });
+  }
+  std::string problem = footprintsWithin(
+    c, undilated, viewportRows(c, cast.certain, 0), viewportRows(c, cast.possible, 0), what + " (no margin)");
+  if (!problem.empty() || c.margin == 0)
+  {
+    return problem;
+  }
+  const BruteForceRows dilated = dilatedHull(c, hulls);
+  problem = footprintsWithin(c, footprints, viewportRows(c, cast.certain, c.margin), dilated.possible, what);
+  return problem.empty() ? footprintsWithin(c, footprints, dilated.certain, dilated.possible, what) : problem;
 }
 
 // Every pixel's span cover set must be exactly the set of footprints holding it.
@@ -306,8 +401,7 @@ std::string checkScheduleCase(const RandomCase& c, int index, ScheduleTally& tal
     hulls.push_back(projectBox(c.boxes[rank], c.viewProjection, c.width, c.height));
     footprints[rank].rasterize(hulls[rank], c.width, c.height, c.margin, { 0, c.height });
   }
-  const BruteForceRows brute = bruteForce(c, tally);
-  std::string problem = footprintsMatch(c, footprints, brute, what);
+  std::string problem = footprintsMatch(c, hulls, footprints, tally, what);
   if (!problem.empty())
   {
     return problem;

@@ -1,8 +1,9 @@
 #pragma once
 // One scheduling problem against a brute-force per-pixel coverage count. The brute force casts a
 // ray through every pixel centre into every box, sharing no code with projection, hulls or scan
-// conversion; pixels whose ray grazes a box within a tolerance may go either way. Used by the
-// unit tests and the schedule fuzzer.
+// conversion; pixels whose ray grazes a box within a tolerance may go either way. A margin's
+// dilation is checked against its definition on the hulls, pixel by pixel, sharing no code with
+// scan conversion. Used by the unit tests and the schedule fuzzer.
 #include "RandomCases.h"
 #include "schedule/Schedule.h"
 

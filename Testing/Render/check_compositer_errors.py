@@ -2,12 +2,13 @@
 """The VTK compositers' own checks and their z-buffer drop-in use, without rendering.
 
 Under mpiexec: every rank makes a synthetic RGBA image with depth. Bad calls (an array of the
-wrong kind, a zBuf of two components, ordered compositing or bounds without a renderer) must fail on every
-rank with the same message, status FAILED, and an image on rank 0 that cannot pass for a rendering
-(the magenta and black checkerboard), leaving the other ranks' pBuf alone. An out-of-range option leaves a sound frame,
-so it must fall back to the reference strategy on every rank (status FELL_BACK, the reason given)
-and still give the right image. Every valid call must give, on rank 0, the nearest-depth merge
-that numpy computes from every rank's image.
+wrong kind, a zBuf of two components, ordered compositing or bounds without a renderer, ordered
+compositing on a background other than transparent black) must fail on every rank with the same
+message, status FAILED, and an image on rank 0 that cannot pass for a rendering (the magenta and
+black checkerboard), leaving the other ranks' pBuf alone. An out-of-range option leaves a sound
+frame, so it must fall back to the reference strategy on every rank (status FELL_BACK, the reason
+given) and still give the right image. Every valid call must give, on rank 0, the nearest-depth
+merge that numpy computes from every rank's image.
 """
 import sys
 
@@ -126,6 +127,22 @@ def main():
     huge.OrderedCompositingOn()
     huge.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
     expect_error("a renderer larger than pBuf", huge, *arrays(color, depth), "pixel count differs from the renderer's size")
+    # Ordered compositing on another background than transparent black blends it once per rank: a
+    # white one came out as the sum of the ranks' backgrounds, with no error.
+    for name, background in (("a white background", lambda r: r.SetBackground(1, 1, 1)),
+                             ("an opaque black background", lambda r: r.SetBackgroundAlpha(1.0)),
+                             ("a gradient background", lambda r: r.GradientBackgroundOn())):
+        window.SetSize(WIDTH, HEIGHT)
+        painted = vtkRenderer()
+        background(painted)
+        window.AddRenderer(painted)
+        over = slic.vtkSLICCompositer()
+        over.SetController(controller)
+        over.SetRenderer(painted)
+        over.OrderedCompositingOn()
+        over.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
+        expect_error(name, over, *arrays(color, depth), "blends every rank's background")
+        window.RemoveRenderer(painted)
     ordered = slic.vtkDirectSendCompositer()
     ordered.SetController(controller)
     ordered.OrderedCompositingOn()

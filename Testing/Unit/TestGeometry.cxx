@@ -169,6 +169,59 @@ TEST(Projection, OrthographicFaceOnViewCoversExactlyThePixelsItsEdgesEnclose)
   EXPECT_EQ(footprint.row(14).x1, 34);
 }
 
+// The plugin lets points and lines s <= 2m pixels wide draw with a margin of m: a vertex anywhere in
+// the hull (its corners and slivers included) covers the pixel centres within m of it, and the
+// footprint must hold them all. A footprint dilated from the covered pixel centres alone misses
+// some near the hull's edges, where the nearest such centre lies up to a pixel or more away.
+TEST(Footprint, HoldsEveryPixelWithinTheMarginOfAnyPointOfTheHull)
+{
+  std::mt19937 random(1408);
+  std::uniform_real_distribution<double> coordinate(-12.0, 76.0), unit(0.0, 1.0), thin(-0.4, 0.4);
+  std::uniform_int_distribution<int> count(1, 7), margin(1, 4);
+  const int width = 64, height = 48;
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    std::vector<Point2> points;
+    const Point2 from(coordinate(random), coordinate(random)), to(coordinate(random), coordinate(random));
+    const int n = count(random);
+    for (int i = 0; i < n; ++i)
+    {
+      // Every third hull a sliver along from-to, narrower than a pixel.
+      points.push_back(trial % 3 == 0 ? Point2(from + unit(random) * (to - from) + Point2(thin(random), thin(random)))
+                                      : Point2(coordinate(random), coordinate(random)));
+    }
+    const Polygon hull = convexHull(points);
+    const int m = margin(random);
+    Footprint footprint;
+    footprint.rasterize(hull, width, height, m, { 0, height });
+    std::vector<Point2> drawn(hull.begin(), hull.end());
+    for (int i = 0; i < 8; ++i)
+    {
+      // Convex combinations of three vertices: points of the hull.
+      const double a = unit(random), b = unit(random) * (1.0 - a);
+      drawn.push_back(a * hull[random() % hull.size()] + b * hull[random() % hull.size()] +
+        (1.0 - a - b) * hull[random() % hull.size()]);
+    }
+    for (const Point2& vertex : drawn)
+    {
+      for (int y = int(std::ceil(vertex.y() - m - 0.5)); y <= int(std::floor(vertex.y() + m - 0.5)); ++y)
+      {
+        for (int x = int(std::ceil(vertex.x() - m - 0.5)); x <= int(std::floor(vertex.x() + m - 0.5)); ++x)
+        {
+          if (x < 0 || y < 0 || x >= width || y >= height)
+          {
+            continue;
+          }
+          const RowInterval row = footprint.row(y);
+          ASSERT_TRUE(x >= row.x0 && x < row.x1) << "trial " << trial << ", margin " << m << ": pixel " << x << ", "
+                                                 << y << " within the margin of (" << vertex.x() << ", "
+                                                 << vertex.y() << ")";
+        }
+      }
+    }
+  }
+}
+
 // Clipping a footprint to a rectangle keeps exactly the pixels in both, on random hulls and rectangles.
 TEST(Footprint, ClippedToARectangleKeepsThePixelsInBoth)
 {
