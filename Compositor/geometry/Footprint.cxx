@@ -266,10 +266,18 @@ void Footprint::forRowsHolding(const Slabs& slabs, double yc, Visit&& visit)
 void Footprint::rasterize(const Polygon& hull, int width, int height, int margin, RowRange window)
 {
   clear();
-  // projectBox's hulls are finite; NaN would make every comparison below false.
-  const auto finite = [](const Point2& vertex) { return vertex.allFinite(); };
-  if (hull.empty() || width <= 0 || height <= 0 || !std::all_of(hull.begin(), hull.end(), finite))
+  if (hull.empty() || width <= 0 || height <= 0)
   {
+    return;
+  }
+  // A hull past double's range (a box near 1e308, a vanishing w) cannot be scanned: it may cover
+  // anything, so it covers the whole window.
+  const auto finite = [](const Point2& vertex) { return vertex.allFinite(); };
+  if (!std::all_of(hull.begin(), hull.end(), finite))
+  {
+    first_ = std::max(window.begin, 0);
+    rows_.assign(std::max(std::min(window.end, height) - first_, 0), RowInterval{ 0, width });
+    trimEmptyRows();
     return;
   }
   edges_.assign(hull);

@@ -19,11 +19,14 @@
 #include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkPropCollection.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindow.h"
 
@@ -72,12 +75,14 @@ const char* describe(slic::Problem problem)
     "the host could not allocate the final image",
     "a rank drew data that its bounds do not hold (a visible prop outside LocalBounds, or SetDrawsOutsideBounds)",
     "a rank could not allocate the RGBA copy of its RGB pBuf",
-    "a rank draws points or lines more than twice MarginPixels wide, whose pixels reach past its "
-    "footprint (raise MarginPixels to half the widest PointSize or LineWidth)",
+    "a rank draws points or lines that reach more than MarginPixels past their vertices, and so past "
+    "its footprint (raise MarginPixels to half the widest PointSize or LineWidth, or to "
+    "LineWidth * (1/2 + sqrt(1 + a^2) / 4) in a view of aspect a for lines VTK widens itself: tubes, "
+    "or lines wider than the hardware draws)",
     "ordered compositing blends every rank's background into the image: render on transparent black "
-    "(the renderer's SetBackground(0, 0, 0) and SetBackgroundAlpha(0), no gradient or textured "
-    "background, as vtkSynchronizedRenderers' FixBackground does) and put the background under the "
-    "composited image",
+    "(SetBackground(0, 0, 0) and SetBackgroundAlpha(0), no gradient, texture or skybox, on the "
+    "renderer and on any layer-0 renderer beneath it, as vtkSynchronizedRenderers' FixBackground "
+    "does) and put the background under the composited image",
   };
   const int index = int(problem) - int(slic::Problem::FirstCaller);
   return index >= 0 && index < int(std::size(texts)) ? texts[index] : nullptr;
@@ -130,10 +135,25 @@ void addPointAndLineCells(vtkDataObject* data, PointAndLineCells& cells)
   }
 }
 
-// The widest point or line the actor draws, in pixels; 0 where it draws only surfaces. A polydata
-// or dataset mapper draws its input's 0-D and 1-D cells as points and lines, a glyph mapper its
-// glyph sources'; other mappers (point Gaussians, volumes) draw neither.
-double widestPointOrLine(vtkActor* actor)
+// Whether VTK draws the property's lines as quads of its own (vtkPolyDataWideLineGS.glsl) rather
+// than OpenGL's wide lines: tubes, and lines wider than the hardware draws, as vtkOpenGLPolyDataMapper
+// decides. A window that has not rendered yet reports 1 pixel, its default.
+bool widensLinesItself(vtkProperty* property, vtkRenderer* renderer)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  return property->GetLineWidth() > 1.0 &&
+    (property->GetRenderLinesAsTubes() ||
+      !(window && window->GetMaximumHardwareLineWidth() >= property->GetLineWidth()));
+}
+
+// How far past its vertices, in pixels and in the maximum norm, a point or line the actor draws
+// reaches; 0 where it draws only surfaces. A polydata or dataset mapper draws its input's 0-D and
+// 1-D cells as points and lines, a glyph mapper its glyph sources'; other mappers (point
+// Gaussians, volumes) draw neither. A point sprite or sphere reaches half its PointSize, an
+// OpenGL line half its LineWidth. The quads VTK draws itself also lengthen a segment shorter
+// than the width by a quarter of the width in normalized device coordinates at each end: in a
+// viewport of aspect a >= 1 that reaches LineWidth * (1/2 + sqrt(1 + a^2) / 4).
+double reachPastVertices(vtkActor* actor, vtkRenderer* renderer)
 {
   vtkMapper* mapper = actor->GetMapper();
   auto* glyphs = vtkGlyph3DMapper::SafeDownCast(mapper);
@@ -155,7 +175,16 @@ double widestPointOrLine(vtkActor* actor)
   const int representation = property->GetRepresentation();
   const bool points = cells.points || representation == VTK_POINTS || property->GetVertexVisibility();
   const bool lines = cells.lines || representation == VTK_WIREFRAME || property->GetEdgeVisibility();
-  return std::max(points ? double(property->GetPointSize()) : 0.0, lines ? double(property->GetLineWidth()) : 0.0);
+  const double width = property->GetLineWidth();
+  double lineReach = width / 2.0;
+  if (lines && widensLinesItself(property, renderer))
+  {
+    int size[2], origin[2];
+    renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+    const double aspect = double(std::max(size[0], size[1])) / std::max(std::min(size[0], size[1]), 1);
+    lineReach = width * (0.5 + 0.25 * std::sqrt(1.0 + aspect * aspect));
+  }
+  return std::max(points ? property->GetPointSize() / 2.0 : 0.0, lines ? lineReach : 0.0);
 }
 
 // Whether test holds for some visible prop of the renderer.
@@ -175,13 +204,47 @@ bool anyVisibleProp(vtkRenderer* renderer, Test&& test)
   return false;
 }
 
-// Whether the renderer clears to transparent black, the identity of the over operator: any other
-// background is in every rank's image and would be blended once per rank.
+// Whether the renderer clears its viewport to transparent black (vtkOpenGLRenderer::Clear).
 bool clearsToTransparentBlack(vtkRenderer* renderer)
 {
   const double* color = renderer->GetBackground();
   return color[0] == 0.0 && color[1] == 0.0 && color[2] == 0.0 && renderer->GetBackgroundAlpha() == 0.0 &&
-    !renderer->GetGradientBackground() && !renderer->GetTexturedBackground();
+    !renderer->GetGradientBackground() && !(renderer->GetTexturedBackground() && renderer->GetBackgroundTexture());
+}
+
+bool viewportsOverlap(vtkRenderer* a, vtkRenderer* b)
+{
+  const double* u = a->GetViewport();
+  const double* v = b->GetViewport();
+  return u[0] < v[2] && v[0] < u[2] && u[1] < v[3] && v[1] < u[3];
+}
+
+// Whether the renderer's image lies on transparent black, the identity of the over operator: any
+// other background is in every rank's image and would be blended once per rank. The background is
+// cleared by the window's renderers that do not preserve the colour buffer (layer 0) where they
+// overlap this one, and a skybox draws one of its own.
+bool drawsOnTransparentBlack(vtkRenderer* renderer)
+{
+  if (anyVisibleProp(renderer, [](vtkProp* prop) { return prop->IsA("vtkSkybox") != 0; }))
+  {
+    return false;
+  }
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  if (!window)
+  {
+    return renderer->Transparent() || clearsToTransparentBlack(renderer);
+  }
+  vtkRendererCollection* renderers = window->GetRenderers();
+  vtkCollectionSimpleIterator next;
+  renderers->InitTraversal(next);
+  while (vtkRenderer* other = renderers->GetNextRenderer(next))
+  {
+    if (!other->Transparent() && viewportsOverlap(other, renderer) && !clearsToTransparentBlack(other))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 bool boundsSet(const double* b)
@@ -471,10 +534,10 @@ bool vtkSLICStrategyCompositer::DrawsWiderThanMargin()
   {
     window->GetTileScale(tileScale);
   }
-  const double widestHeld = 2.0 * std::max(this->MarginPixels, 0) / std::max({ tileScale[0], tileScale[1], 1 });
+  const double reachHeld = std::max(this->MarginPixels, 0) / double(std::max({ tileScale[0], tileScale[1], 1 }));
   return anyVisibleProp(this->Renderer, [&](vtkProp* prop) {
     auto* actor = vtkActor::SafeDownCast(prop);
-    return actor && widestPointOrLine(actor) > widestHeld;
+    return actor && reachPastVertices(actor, this->Renderer) > reachHeld;
   });
 }
 
@@ -512,7 +575,7 @@ void vtkSLICStrategyCompositer::Composite(vtkDataArray* pBuf, vtkFloatArray* zBu
   {
     problems.report(NoRenderer);
   }
-  if (ordered && this->Renderer && !clearsToTransparentBlack(this->Renderer))
+  if (ordered && this->Renderer && !drawsOnTransparentBlack(this->Renderer))
   {
     problems.report(BackgroundNotTransparentBlack);
   }

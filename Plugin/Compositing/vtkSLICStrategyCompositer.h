@@ -173,11 +173,12 @@ public:
   bool DrawsOutsideLocalBounds();
 
   /**
-   * Whether a visible actor draws points or lines more than twice MarginPixels wide (PointSize
-   * where it draws points, as sprites or spheres; LineWidth where it draws lines, as tubes too):
-   * their pixels reach past the footprint of their vertices by half that width, in pixels,
-   * whatever the camera (times the window's tile scale, in a magnified screenshot's tiles).
-   * Raising MarginPixels to half the widest brings SLIC back.
+   * Whether a visible actor draws points or lines that reach more than MarginPixels past their
+   * vertices, and so past the footprint: half the PointSize where it draws points, as sprites or
+   * spheres; half the LineWidth where OpenGL draws its lines, and LineWidth * (1/2 + sqrt(1 +
+   * a^2) / 4) in a view of aspect a where VTK widens them itself (tubes, or lines wider than the
+   * hardware draws), in pixels whatever the camera (times the window's tile scale, in a
+   * magnified screenshot's tiles). Raising MarginPixels to the reach brings SLIC back.
    */
   bool DrawsWiderThanMargin();
 

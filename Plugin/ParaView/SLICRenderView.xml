@@ -104,7 +104,7 @@
           Whole pixels by which each rank's footprint is dilated, at least 0 (default 1: VTK's
           GPU ray caster draws up to one pixel beyond a block's footprint): every pixel within
           that many pixels of the projected bounds is composited, so points and lines up to
-          twice as wide are held (wider ones make the frame fall back). Raise it for renderers
+          twice as wide are held (tubes reach further); wider ones make the frame fall back. Raise it for renderers
           that draw further past their bounds (FootprintCheck finds them).
         </Documentation>
       </IntVectorProperty>

@@ -19,7 +19,8 @@ import slic
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkFloatArray, vtkUnsignedCharArray
 from vtkmodules.vtkParallelMPI import vtkMPIController
-from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow
+from vtkmodules.vtkFiltersSources import vtkLineSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow, vtkSkybox
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the render window's implementation)
 
 WIDTH, HEIGHT = 37, 23
@@ -93,6 +94,14 @@ def main():
         if len(set(messages)) != 1:
             failures.append(f"{name}: ranks report different errors: {messages}")
 
+    def expect_status(name, compositer, pbuf, status, reason):
+        compositer.SetGlobalWarningDisplay(0)
+        compositer.CompositeBuffer(pbuf, vtkFloatArray(), vtkUnsignedCharArray(), vtkFloatArray())
+        if compositer.GetLastFrameStatus() != status or compositer.GetLastError() or \
+                reason not in compositer.GetLastFallbackReason():
+            failures.append(f"rank {rank}, {name}: expected status {status}, got {compositer.GetLastFrameStatus()}, "
+                            f"error '{compositer.GetLastError()}', reason '{compositer.GetLastFallbackReason()}'")
+
     radix = slic.vtkRadixKCompositer()
     radix.SetController(controller)
     radix.SetRadixK(1)
@@ -127,6 +136,15 @@ def main():
     huge.OrderedCompositingOn()
     huge.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
     expect_error("a renderer larger than pBuf", huge, *arrays(color, depth), "pixel count differs from the renderer's size")
+    def ordered_slic(renderer):
+        """SLIC in ordered mode for the renderer, this rank's block [rank, rank + 1] x [0, 1]^2."""
+        compositer = slic.vtkSLICCompositer()
+        compositer.SetController(controller)
+        compositer.SetRenderer(renderer)
+        compositer.OrderedCompositingOn()
+        compositer.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
+        return compositer
+
     # Ordered compositing on another background than transparent black blends it once per rank: a
     # white one came out as the sum of the ranks' backgrounds, with no error.
     for name, background in (("a white background", lambda r: r.SetBackground(1, 1, 1)),
@@ -136,13 +154,55 @@ def main():
         painted = vtkRenderer()
         background(painted)
         window.AddRenderer(painted)
-        over = slic.vtkSLICCompositer()
-        over.SetController(controller)
-        over.SetRenderer(painted)
-        over.OrderedCompositingOn()
-        over.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
+        over = ordered_slic(painted)
         expect_error(name, over, *arrays(color, depth), "blends every rank's background")
         window.RemoveRenderer(painted)
+    # What the image lies on is cleared by the layer-0 renderer beneath the compositer's, and a
+    # skybox draws a background of its own; a layer-1 renderer's colour is never drawn.
+    window.SetNumberOfLayers(2)
+    for name, base_color, top_color, skybox, fails in (
+            ("a white layer-0 renderer beneath", (1, 1, 1), (0, 0, 0), False, True),
+            ("a skybox", (0, 0, 0), (0, 0, 0), True, True),
+            ("a layer-1 renderer's own colour", (0, 0, 0), (1, 1, 1), False, False)):
+        base, top = vtkRenderer(), vtkRenderer()
+        base.SetBackground(*base_color)
+        top.SetBackground(*top_color)
+        top.SetLayer(1)
+        if skybox:
+            top.AddActor(vtkSkybox())
+        window.AddRenderer(base)
+        window.AddRenderer(top)
+        over = ordered_slic(top)
+        if fails:
+            expect_error(name, over, *arrays(color, depth), "blends every rank's background")
+        else:
+            expect_status(name, over, arrays(color, depth)[0], over.COMPOSITED, "")
+        window.RemoveRenderer(base)
+        window.RemoveRenderer(top)
+    window.SetNumberOfLayers(1)
+    # Lines VTK widens itself (tubes here; also lines wider than the hardware draws, as in a window
+    # that has not rendered) reach past their ends in short segments: LineWidth 2 in this 37x23
+    # view reaches 2 * (1/2 + sqrt(1 + (37/23)^2) / 4) = 1.95 pixels, past a margin of 1. A
+    # margin of 1 once held such lines, as "twice the margin wide".
+    for margin, status, reason in ((1, 2, "reach more than MarginPixels past their vertices"), (2, 0, "")):
+        lined = vtkRenderer()
+        window.AddRenderer(lined)
+        segment = vtkLineSource()
+        segment.SetPoint1(rank + 0.4, 0.5, 0.5)
+        segment.SetPoint2(rank + 0.6, 0.5, 0.5)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(segment.GetOutputPort())
+        mapper.Update()
+        tube = vtkActor()
+        tube.SetMapper(mapper)
+        tube.GetProperty().SetLineWidth(2)
+        tube.GetProperty().RenderLinesAsTubesOn()
+        lined.AddActor(tube)
+        over = ordered_slic(lined)
+        over.SetMarginPixels(margin)
+        expect_status(f"tubes 2 pixels wide at margin {margin}", over, arrays(color, depth)[0],
+                      (over.COMPOSITED, over.FAILED, over.FELL_BACK)[status], reason)
+        window.RemoveRenderer(lined)
     ordered = slic.vtkDirectSendCompositer()
     ordered.SetController(controller)
     ordered.OrderedCompositingOn()

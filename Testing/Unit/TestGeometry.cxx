@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace slic;
@@ -219,6 +220,21 @@ TEST(Footprint, HoldsEveryPixelWithinTheMarginOfAnyPointOfTheHull)
         }
       }
     }
+  }
+}
+
+// A hull that cannot be scanned may cover anything, so it covers the whole window: an empty
+// footprint would drop the rank's pixels without a word.
+TEST(Footprint, ANonFiniteHullCoversTheWholeWindow)
+{
+  const double huge = std::numeric_limits<double>::infinity();
+  for (const Point2& odd : { Point2(huge, 3.0), Point2(2.0, std::nan("")) })
+  {
+    Footprint footprint;
+    footprint.rasterize(Polygon{ Point2(1.0, 1.0), odd, Point2(5.0, 9.0) }, 40, 30, 1, { 4, 25 });
+    ASSERT_EQ(footprint.rows().begin, 4);
+    ASSERT_EQ(footprint.rows().end, 25);
+    EXPECT_EQ(footprint.pixelCount(), 40 * 21);
   }
 }
 
