@@ -98,9 +98,11 @@ slic::ProblemSet problemsTheReferenceAvoids()
   return set;
 }
 
-// Whether data holds cells drawn as points (vertices) or as lines whatever the representation.
+// Whether data holds any cells, and cells drawn as points (vertices) or as lines whatever the
+// representation.
 struct PointAndLineCells
 {
+  bool any = false;
   bool points = false;
   bool lines = false;
 };
@@ -109,6 +111,7 @@ void addPointAndLineCells(vtkDataObject* data, PointAndLineCells& cells)
 {
   if (auto* poly = vtkPolyData::SafeDownCast(data))
   {
+    cells.any = cells.any || poly->GetNumberOfCells() > 0;
     cells.points = cells.points || poly->GetNumberOfVerts() > 0;
     cells.lines = cells.lines || poly->GetNumberOfLines() > 0;
   }
@@ -123,6 +126,7 @@ void addPointAndLineCells(vtkDataObject* data, PointAndLineCells& cells)
   }
   else if (auto* dataset = vtkDataSet::SafeDownCast(data))
   {
+    cells.any = cells.any || dataset->GetNumberOfCells() > 0;
     vtkNew<vtkCellTypes> types; // a dataset mapper draws 0-D and 1-D cells as points and lines
     dataset->GetCellTypes(types);
     for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
@@ -171,6 +175,10 @@ double reachPastVertices(vtkActor* actor, vtkRenderer* renderer)
   for (int source = 0; glyphs && source < glyphs->GetNumberOfInputConnections(1); ++source)
   {
     addPointAndLineCells(glyphs->GetSource(source), cells);
+  }
+  if (!cells.any)
+  {
+    return 0.0; // an empty input (ParaView's selection actor, with no selection) draws nothing
   }
   const int representation = property->GetRepresentation();
   const bool points = cells.points || representation == VTK_POINTS || property->GetVertexVisibility();

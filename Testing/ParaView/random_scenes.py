@@ -407,8 +407,10 @@ GLYPH_WIDTH = 8  # pixels: the glyphs scene's PointSize, wider than any margin b
 def glyphs(view, sources):
     """The CT's volume with points and lines wider than the footprint's margin: points sampled
     through the volume drawn as spheres GLYPH_WIDTH pixels wide, and the coarse bone isosurface as a
-    wireframe 5 pixels wide. ParaView keeps the vertices inside the ranks' cuts, not the pixels
-    around them."""
+    wireframe 3 pixels wide. ParaView keeps the vertices inside the ranks' cuts, not the pixels
+    around them. Where VTK widens the lines itself (a pvbatch offscreen window reported 1 pixel as
+    the widest line it draws) they reach 3 * (1/2 + sqrt(1 + a^2) / 4), 2.75 pixels at the view's
+    aspect: within a margin of GLYPH_WIDTH / 2, as the spheres are, and past a margin of 1."""
     def make_points():
         return simple.MaskPoints(Input=small_ct(sources), OnRatio=499, MaximumNumberofPoints=100000,
                                  GenerateVertices=1, SingleVertexPerCell=1)
@@ -418,7 +420,7 @@ def glyphs(view, sources):
     points.RenderPointsAsSpheres = 1
     wireframe = show_solid(view, small_bone(sources), [0.3, 0.9, 1.0])
     wireframe.Representation = "Wireframe"
-    wireframe.LineWidth = 5
+    wireframe.LineWidth = 3
     return ct_volume(view, sources)
 
 
