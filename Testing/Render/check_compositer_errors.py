@@ -136,6 +136,7 @@ def main():
     huge.OrderedCompositingOn()
     huge.SetLocalBounds(rank, rank + 1, 0, 1, 0, 1)
     expect_error("a renderer larger than pBuf", huge, *arrays(color, depth), "pixel count differs from the renderer's size")
+
     def ordered_slic(renderer):
         """SLIC in ordered mode for the renderer, this rank's block [rank, rank + 1] x [0, 1]^2."""
         compositer = slic.vtkSLICCompositer()
@@ -184,7 +185,7 @@ def main():
     # that has not rendered) reach past their ends in short segments: LineWidth 2 in this 37x23
     # view reaches 2 * (1/2 + sqrt(1 + (37/23)^2) / 4) = 1.95 pixels, past a margin of 1. A
     # margin of 1 once held such lines, as "twice the margin wide".
-    for margin, status, reason in ((1, 2, "reach more than MarginPixels past their vertices"), (2, 0, "")):
+    for margin, falls_back in ((1, True), (2, False)):
         lined = vtkRenderer()
         window.AddRenderer(lined)
         segment = vtkLineSource()
@@ -201,7 +202,8 @@ def main():
         over = ordered_slic(lined)
         over.SetMarginPixels(margin)
         expect_status(f"tubes 2 pixels wide at margin {margin}", over, arrays(color, depth)[0],
-                      (over.COMPOSITED, over.FAILED, over.FELL_BACK)[status], reason)
+                      over.FELL_BACK if falls_back else over.COMPOSITED,
+                      "reach more than MarginPixels past their vertices" if falls_back else "")
         window.RemoveRenderer(lined)
     ordered = slic.vtkDirectSendCompositer()
     ordered.SetController(controller)
