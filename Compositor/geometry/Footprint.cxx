@@ -181,22 +181,26 @@ struct Footprint::Slabs
   bool holds(int32_t y, double yc) const { return low(y) <= yc && yc <= high(y); }
 };
 
-// The lines' extents where they miss the hull: its bottom's below it, its top's above it.
-void Footprint::standIn(int32_t first, double offset, std::vector<double>& left, std::vector<double>& right) const
+// The hull's extent on its lowest and highest lines, which stand in for lines below and above it.
+struct Footprint::HullEnds
 {
   double bottomLeft, bottomRight, topLeft, topRight;
-  edges_.extentAt(edges_.yMin(), bottomLeft, bottomRight);
-  edges_.extentAt(edges_.yMax(), topLeft, topRight);
+};
+
+// The lines' extents where they miss the hull: its bottom's below it, its top's above it.
+void Footprint::standIn(
+  const HullEnds& ends, int32_t first, double offset, std::vector<double>& left, std::vector<double>& right) const
+{
   const int32_t count = static_cast<int32_t>(left.size());
   for (int32_t i = 0; i < count && (first + i) + offset < edges_.yMin(); ++i)
   {
-    left[i] = bottomLeft;
-    right[i] = bottomRight;
+    left[i] = ends.bottomLeft;
+    right[i] = ends.bottomRight;
   }
   for (int32_t i = count - 1; i >= 0 && (first + i) + offset > edges_.yMax(); --i)
   {
-    left[i] = topLeft;
-    right[i] = topRight;
+    left[i] = ends.topLeft;
+    right[i] = ends.topRight;
   }
 }
 
@@ -207,11 +211,14 @@ void Footprint::dilatedColumns(int32_t begin, int32_t end, int width, int margin
   const Slabs slabs{ begin, end, margin, 0.5 - slack, 0.5 + slack };
   const bool oneLine = margin == 0 && slack == 0.0;
   edges_.extentsOfRows(begin - margin, end - margin, left_, right_, slabs.lowOffset);
-  standIn(begin - margin, slabs.lowOffset, left_, right_);
+  HullEnds ends;
+  edges_.extentAt(edges_.yMin(), ends.bottomLeft, ends.bottomRight);
+  edges_.extentAt(edges_.yMax(), ends.topLeft, ends.topRight);
+  standIn(ends, begin - margin, slabs.lowOffset, left_, right_);
   if (!oneLine)
   {
     edges_.extentsOfRows(begin + margin, end + margin, highLeft_, highRight_, slabs.highOffset);
-    standIn(begin + margin, slabs.highOffset, highLeft_, highRight_);
+    standIn(ends, begin + margin, slabs.highOffset, highLeft_, highRight_);
   }
   const double* lowLeft = left_.data();
   const double* lowRight = right_.data();
@@ -277,7 +284,6 @@ void Footprint::rasterize(const Polygon& hull, int width, int height, int margin
   {
     first_ = std::max(window.begin, 0);
     rows_.assign(std::max(std::min(window.end, height) - first_, 0), RowInterval{ 0, width });
-    trimEmptyRows();
     return;
   }
   edges_.assign(hull);

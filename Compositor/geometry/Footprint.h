@@ -97,7 +97,9 @@ public:
 private:
   struct Slabs;
   void dilatedColumns(int32_t begin, int32_t end, int width, int margin, double slack, RowInterval* out);
-  void standIn(int32_t first, double offset, std::vector<double>& left, std::vector<double>& right) const;
+  struct HullEnds;
+  void standIn(
+    const HullEnds& ends, int32_t first, double offset, std::vector<double>& left, std::vector<double>& right) const;
   template <typename Visit>
   static void forRowsHolding(const Slabs& slabs, double yc, Visit&& visit);
   void trimEmptyRows();
